@@ -3,9 +3,12 @@
    Host-side setup (settings, coeff, materials, restart) is PairDustJKR's; the kernel gathers each neighbor pair,
    calls the core's evaluator DustAgg::pair_contact<Normal, Damping, CH> (the same call the CPU style makes) and
    scatters the results, with the contact history in fix NEIGH_HISTORY/KK.
-   Limits of this version: newton off and half neighbor lists (as fix NEIGH_HISTORY/KK requires); no per-atom
-   energy or virial; the orientations of fix dust/orient are copied to the device every step (a device-resident
-   fix dust/orient/kk is the next step).
+   Per step nothing crosses between host and device: the orientations come from fix dust/orient/kk's device
+   view, the energy book is reduced into a device view (DustBookSource: fix DUST/BOOK flushes it when it is
+   read), and energies and virial come to the host only on the steps that tally them.
+   Limits: newton off and half neighbor lists (as fix NEIGH_HISTORY/KK requires); no per-atom energy or virial.
+   The kernels are instantiated per normal x damping law in separate files (CMake generates them), so that
+   compilers work on them in parallel.
 ------------------------------------------------------------------------- */
 
 #ifdef PAIR_CLASS
@@ -19,14 +22,23 @@ PairStyle(dust/jkr/kk/host,PairDustJKRKokkos<LMPHostType>);
 #ifndef LMP_PAIR_DUST_JKR_KOKKOS_H
 #define LMP_PAIR_DUST_JKR_KOKKOS_H
 
+#include "fix_dust_book.h"
 #include "kokkos_type.h"
 #include "pair_dust_jkr.h"
 
 namespace LAMMPS_NS {
 
-template <class DeviceType> class FixNeighHistoryKokkos;
+namespace DustKK {
+// the sums of one kernel launch (pair_dust_jkr_kokkos_impl.h)
+template <int N> struct Acc {
+  double v[N];
+};
+}    // namespace DustKK
 
-template <class DeviceType> class PairDustJKRKokkos : public PairDustJKR {
+template <class DeviceType> class FixNeighHistoryKokkos;
+template <class DeviceType> class FixDustOrientKokkos;
+
+template <class DeviceType> class PairDustJKRKokkos : public PairDustJKR, public DustBookSource {
  public:
   typedef DeviceType device_type;
   typedef ArrayTypes<DeviceType> AT;
@@ -35,16 +47,23 @@ template <class DeviceType> class PairDustJKRKokkos : public PairDustJKR {
   ~PairDustJKRKokkos() override;
   void compute(int, int) override;
   void init_style() override;
+  void flush_book(double *book) override;
 
   // device copies of the per-type-pair tables and the orientations
   Kokkos::View<DustAgg::ContactMaterial *, DeviceType> d_material;
   Kokkos::View<TangentialMix *, DeviceType> d_tangential;
-  Kokkos::View<double *[4], DeviceType> d_quat;
+  typename ArrayTypes<DeviceType>::t_float_2d d_quat;
+  DAT::tdual_float_2d k_quat_copy;    // only when fix dust/orient is a host style
+  Kokkos::View<double[DustAgg::Book::N], DeviceType> d_book;    // this rank's unflushed share of the book
+  Kokkos::View<DustKK::Acc<DustAgg::Book::N>, DeviceType> d_acc;    // one launch's book
+
+  // per (normal, damping) law: the kernels over the channel bits (pair_dust_jkr_kokkos_impl.h)
+  template <class Normal, class Damping> void launch_channels();
 
  private:
   FixNeighHistoryKokkos<DeviceType> *fix_historyKK;
+  FixDustOrientKokkos<DeviceType> *fix_orientKK;
   int neighflag;
-  template <class Normal, class Damping> void launch_channels();
   template <class Normal, class Damping, int CH> void launch();
 };
 

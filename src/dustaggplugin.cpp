@@ -12,6 +12,9 @@
 #include "fix_wall_dust.h"
 #include "pair_dust_jkr.h"
 #ifdef DUSTAGG_KOKKOS
+#include "fix_dust_orient_kokkos.h"
+#include "fix_neigh_history_dust_kokkos.h"
+#include "fix_wall_dust_kokkos.h"
 #include "pair_dust_jkr_kokkos.h"
 #endif
 
@@ -29,6 +32,10 @@ static Pair *pair_dust_jkr_kk_creator(LAMMPS *lmp)
 static Pair *pair_dust_jkr_kk_host_creator(LAMMPS *lmp)
 {
   return new PairDustJKRKokkos<LMPHostType>(lmp);
+}
+template <class T> static Fix *fix_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new T(lmp, argc, argv);
 }
 #endif
 static Fix *fix_dust_book_creator(LAMMPS *lmp, int argc, char **argv)
@@ -90,6 +97,29 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.info = "DUSTAGG walls with the dust contact model";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_wall_dust_creator;
   (*register_plugin)(&plugin, lmp);
+#ifdef DUSTAGG_KOKKOS
+  // Kokkos fixes: name/kk and name/kk/device run in the device space, name/kk/host on the host
+  struct KKFix {
+    const char *name;
+    lammpsplugin_factory2 *creator;
+  };
+  const KKFix kkfixes[] = {
+      {"dust/orient/kk", (lammpsplugin_factory2 *) &fix_creator<FixDustOrientKokkos<LMPDeviceType>>},
+      {"dust/orient/kk/device", (lammpsplugin_factory2 *) &fix_creator<FixDustOrientKokkos<LMPDeviceType>>},
+      {"dust/orient/kk/host", (lammpsplugin_factory2 *) &fix_creator<FixDustOrientKokkos<LMPHostType>>},
+      {"wall/dust/kk", (lammpsplugin_factory2 *) &fix_creator<FixWallDustKokkos<LMPDeviceType>>},
+      {"wall/dust/kk/device", (lammpsplugin_factory2 *) &fix_creator<FixWallDustKokkos<LMPDeviceType>>},
+      {"wall/dust/kk/host", (lammpsplugin_factory2 *) &fix_creator<FixWallDustKokkos<LMPHostType>>},
+      {"NEIGH_HISTORY_DUST/KK/DEVICE", (lammpsplugin_factory2 *) &fix_creator<FixNeighHistoryDustKokkos<LMPDeviceType>>},
+      {"NEIGH_HISTORY_DUST/KK/HOST", (lammpsplugin_factory2 *) &fix_creator<FixNeighHistoryDustKokkos<LMPHostType>>},
+  };
+  for (const auto &f : kkfixes) {
+    plugin.name = f.name;
+    plugin.info = "DUSTAGG fix, Kokkos";
+    plugin.creator.v2 = f.creator;
+    (*register_plugin)(&plugin, lmp);
+  }
+#endif
 
   plugin.style = "compute";
   plugin.name = "dust/energy";

@@ -36,6 +36,10 @@ execute_process(COMMAND id -u OUTPUT_VARIABLE _uid OUTPUT_STRIP_TRAILING_WHITESP
 if(_uid STREQUAL "0")
   list(APPEND MPIRUN_FLAGS --allow-run-as-root)
 endif()
+# the Kokkos styles on 2 ranks: migration of history and orientations (skipped without a Kokkos build)
+add_test(NAME kokkos_np2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIRUN_FLAGS} -np 2 $<TARGET_FILE:test_kokkos>
+         --gtest_filter=KokkosTest.MigrationAcrossRanks)
+set_tests_properties(kokkos_np2 PROPERTIES LABELS "lammps;mpi" PROCESSORS 2)
 foreach(np 1 2 4)
   add_test(NAME mpi_np${np} COMMAND ${MPIEXEC_EXECUTABLE} ${MPIRUN_FLAGS} -np ${np} $<TARGET_FILE:test_jkr_mpi>)
   set_tests_properties(mpi_np${np} PROPERTIES LABELS "lammps;mpi" PROCESSORS ${np})

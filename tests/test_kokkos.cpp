@@ -1,67 +1,370 @@
-// pair dust/jkr/kk against pair dust/jkr (issue 5): the Kokkos style must reproduce the CPU style per step.
+// The Kokkos styles (issue 5) against the CPU styles: pair dust/jkr/kk, fix dust/orient/kk and fix wall/dust/kk
+// must reproduce pair dust/jkr, fix dust/orient and fix wall/dust per step (forces, torques, positions, velocities,
+// angular velocities, quaternions), every energy channel, and the energy closure; restart files go both ways;
+// under MPI (2 ranks, test kokkos_np2) atoms migrate with their history and orientations.
 // Runs only when the plugin was built with DUSTAGG_KOKKOS against a LAMMPS with KOKKOS; otherwise skipped.
 #include "lammps_helpers.h"
 
 #include <algorithm>
+#include <functional>
 
 using namespace DustTest;
 
 namespace {
 const Ice ice;
 
-std::vector<std::string> scene()
+#ifdef DUSTAGG_KOKKOS
+const std::vector<const char *> KK = {"-k", "on", "t", "2", "-sf", "kk", "-pk", "kokkos", "neigh", "half", "newton", "off"};
+
+// per-atom quantities gathered in atom-ID order
+struct State {
+  std::vector<double> x, v, omega, f, torque, quat;
+};
+
+State gather_state(Lmp &L)
 {
-  return two_cluster_scene("off", ice.v_stick(), ice.period(), ice.r, ice.rho, 2.0 * ice.r - ice.scales().delta0, "0.3", "0.2");
+  State s;
+  s.x = L.gather("x");
+  s.v = L.gather("v");
+  s.omega = L.gather("omega");
+  s.f = L.gather("f");
+  s.torque = L.gather("torque");
+  s.quat.resize(4 * (size_t) L.lmp->atom->natoms);
+  lammps_gather(L.lmp, "f_q", 1, 4, s.quat.data());
+  return s;
 }
+
+struct Trace {
+  std::vector<State> steps;          // per step over the traced window
+  std::vector<double> energy;        // c_e[1..13] at the end
+  std::vector<double> extra;         // further expressions at the end
+  double closure = 0.0;              // max |E_tot(t) - E_tot(0)| over the whole run
+  double scale = 0.0;                // initial kinetic energy (closure and energy scale)
+  int migrated = 0;                  // atoms owned by another rank at the end than at the start
+};
+
+struct Spec {
+  std::vector<std::string> scene;
+  int pre = 100;      // steps after first contact before the traced window
+  int traced = 100;   // steps traced one by one
+  int after = 1000;   // steps after the window
+  std::vector<std::string> extra;
+};
+
+// run the scene until the first contact (normal energy appears), then pre, traced (one by one), after
+Trace run_trace(const Spec &sp, const std::vector<const char *> &args)
+{
+  Trace tr;
+  Lmp L(MPI_COMM_WORLD, false, args);
+  L.cmds(sp.scene);
+  L.cmd("fix dusttest_fv all vector 1 c_e[6]");
+  L.cmd("run 0 post no");
+  tr.scale = L.equal("c_e[1]");
+  std::vector<int> owned0(L.lmp->atom->tag, L.lmp->atom->tag + L.lmp->atom->nlocal);
+  int k = 0;
+  for (; k < 200 && L.equal("c_e[2]") == 0.0; ++k) L.cmd("run 10 post no");
+  EXPECT_LT(k, 200) << "no contact";
+  if (sp.pre) L.cmd("run " + std::to_string(sp.pre) + " post no");
+  for (int step = 0; step < sp.traced; ++step) {
+    L.cmd("run 1 post no");
+    tr.steps.push_back(gather_state(L));
+  }
+  if (sp.after) L.cmd("run " + std::to_string(sp.after) + " post no");
+  for (int e = 1; e <= 13; ++e) tr.energy.push_back(L.equal("c_e[" + std::to_string(e) + "]"));
+  for (const auto &x : sp.extra) tr.extra.push_back(L.equal(x));
+  int moved = 0;
+  for (int i = 0; i < L.lmp->atom->nlocal; ++i)
+    moved += std::find(owned0.begin(), owned0.end(), (int) L.lmp->atom->tag[i]) == owned0.end();
+  MPI_Allreduce(&moved, &tr.migrated, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  const auto s = L.fix_series("dusttest_fv");
+  for (double x : s) tr.closure = std::max(tr.closure, std::fabs(x - s.front()));
+  return tr;
+}
+
+// largest |a - b| / max|a| over the window, for one quantity
+double worst(const Trace &a, const Trace &b, std::vector<double> State::*q)
+{
+  double w = 0.0;
+  EXPECT_EQ(a.steps.size(), b.steps.size());
+  for (size_t s = 0; s < std::min(a.steps.size(), b.steps.size()); ++s) {
+    const auto &va = a.steps[s].*q, &vb = b.steps[s].*q;
+    double scale = 0.0;
+    for (double x : va) scale = std::max(scale, std::fabs(x));
+    if (scale == 0.0) continue;
+    for (size_t i = 0; i < va.size(); ++i) w = std::max(w, std::fabs(va[i] - vb[i]) / scale);
+  }
+  return w;
+}
+
+// the acceptance of issue 5: per step <= 1e-10 relative, energies, closure within 10 %
+void compare(const char *what, const Trace &cpu, const Trace &kk, double energy_tol = 1e-9)
+{
+  const std::pair<const char *, std::vector<double> State::*> q[] = {
+      {"x", &State::x},         {"v", &State::v},           {"omega", &State::omega},
+      {"f", &State::f},         {"torque", &State::torque}, {"quat", &State::quat}};
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0) printf("[ kokkos ] %s: max relative difference per step:", what);
+  for (const auto &[name, ptr] : q) {
+    const double w = worst(cpu, kk, ptr);
+    EXPECT_LT(w, 1e-10) << what << " " << name;
+    if (rank == 0) printf(" %s %.1e", name, w);
+  }
+  if (rank == 0) printf("\n");
+  for (size_t e = 0; e < cpu.energy.size(); ++e)
+    EXPECT_NEAR(kk.energy[e], cpu.energy[e], energy_tol * std::max(std::fabs(cpu.energy[e]), 1e-6 * cpu.scale))
+        << what << " c_e[" << e + 1 << "]";
+  for (size_t e = 0; e < cpu.extra.size(); ++e)
+    EXPECT_NEAR(kk.extra[e], cpu.extra[e], energy_tol * std::max(std::fabs(cpu.extra[e]), 1e-30)) << what << " extra " << e;
+  // inelastic events fired in the tangential channels (c_e[10..12]), so the closure is not round-off
+  EXPECT_GT(cpu.energy[9] + cpu.energy[10] + cpu.energy[11], 0.0) << what;
+  EXPECT_GT(cpu.closure, 0.0);
+  EXPECT_NEAR(kk.closure / cpu.closure, 1.0, 0.1) << what;
+  if (rank == 0) printf("[ kokkos ] %s: closure max |dE| / E_kin(0): cpu %.3e, kk %.3e\n", what, cpu.closure / cpu.scale,
+         kk.closure / cpu.scale);
+}
+
+// two monomers: a glancing, spinning collision at half the sticking speed (they stick, then roll, slide, twist)
+std::vector<std::string> two_monomers(const std::string &newton)
+{
+  const double dt = ice.period() / 100.0;
+  auto l = two_monomer_setup(ice.r, ice.rho, 0.02 * ice.r, 0.5 * ice.v_stick(), dt, "dust/jkr", "ice_wada2007", newton);
+  l.insert(l.end(), {"velocity a set " + num(0.25 * ice.v_stick()) + " 3.0 1.0 units box",
+                     "set atom 1 omega 4e7 -3e7 2e7", "set atom 2 omega -1e7 2e7 0"});
+  return l;
+}
+
+// two monomers in contact rolling on each other (counter-rotating about z) beyond the rolling limit
+std::vector<std::string> rolling(const std::string &newton)
+{
+  const double dt = ice.period() / 100.0;
+  auto l = two_monomer_setup(ice.r, ice.rho, -ice.scales().delta0, 0.0, dt, "dust/jkr", "ice_wada2007", newton);
+  l.insert(l.end(), {"set atom 1 omega 0 0 3e7", "set atom 2 omega 0 0 -3e7"});
+  return l;
+}
+
+// two clusters of n^3 ice monomers (simple cubic at the JKR equilibrium spacing), 2 v_s, offset and spinning
+std::vector<std::string> clusters(int n, const std::string &newton, const std::string &boundary = "f f f",
+                                  double drift = 0.0)
+{
+  const double a = 2.0 * ice.r - ice.scales().delta0;
+  const double L = (n + 2) * a;
+  std::vector<std::string> l = {"units si", "atom_style sphere", "atom_modify map array", "boundary " + boundary,
+                                "newton " + newton, "comm_modify vel yes",
+                                "region box block " + num(-2.2 * L) + " " + num(2.2 * L) + " " + num(-0.8 * L) + " " +
+                                    num(0.8 * L) + " " + num(-0.8 * L) + " " + num(0.8 * L) + " units box",
+                                "create_box 1 box"};
+  const double h = 0.5 * (n - 1) * a;
+  for (auto &c : cubic_block(n, n, n, a, -2 * h - 0.6 * a, -h + 0.21 * a, -h)) l.push_back(c);
+  for (auto &c : cubic_block(n, n, n, a, 0.6 * a, -h - 0.21 * a, -h + 0.13 * a)) l.push_back(c);
+  const int nc = n * n * n;
+  const double v = 2.0 * ice.v_stick();
+  for (const std::string &c :
+       {"group g1 id 1:" + std::to_string(nc), "group g2 id " + std::to_string(nc + 1) + ":" + std::to_string(2 * nc),
+        "set type 1 diameter " + num(2.0 * ice.r), "set type 1 density " + num(ice.rho),
+        "velocity g1 set " + num(v + drift) + " " + num(0.3 * v) + " 0 units box",
+        "velocity g2 set " + num(-v + drift) + " 0 " + num(0.2 * v) + " units box",
+        std::string("set group g1 omega 0 0 3e6"), std::string("pair_style dust/jkr"),
+        "pair_coeff * * " + potentials() + " ice_wada2007", std::string("neighbor 2e-8 bin"),
+        std::string("neigh_modify delay 0 every 1 check yes"), std::string("fix nve all nve/sphere"),
+        std::string("fix q all dust/orient"), "timestep " + num(ice.period() / 100.0),
+        std::string("compute e all dust/energy"), std::string("thermo 0")})
+    l.push_back(c);
+  return l;
+}
+
+// a 27-monomer cluster, spinning, approaching the wall xlo (fix w) at 1.5 v_s
+const std::string WALL_FIX = "fix w all wall/dust wall xlo ";
+std::vector<std::string> wall_scene()
+{
+  const double a = 2.0 * ice.r - ice.scales().delta0;
+  std::vector<std::string> l = {"units si", "atom_style sphere", "atom_modify map array", "boundary f f f",
+                                "newton off", "comm_modify vel yes",
+                                "region box block " + num(-6 * a) + " " + num(6 * a) + " " + num(-6 * a) + " " +
+                                    num(6 * a) + " " + num(-6 * a) + " " + num(6 * a) + " units box",
+                                "create_box 1 box"};
+  for (auto &c : cubic_block(3, 3, 3, a, -4.0 * a + ice.r + 0.02 * ice.r, -a + 0.1 * a, -a)) l.push_back(c);
+  for (const std::string &c :
+       {"set type 1 diameter " + num(2.0 * ice.r), "set type 1 density " + num(ice.rho),
+        "velocity all set " + num(-1.5 * ice.v_stick()) + " 2.0 0.5 units box", std::string("set group all omega 2e6 0 1e6"),
+        std::string("pair_style dust/jkr"), "pair_coeff * * " + potentials() + " ice_wada2007",
+        std::string("neighbor 2e-8 bin"), std::string("neigh_modify delay 0 every 1 check yes"),
+        std::string("fix nve all nve/sphere"), std::string("fix q all dust/orient"),
+        WALL_FIX + num(-4.0 * a), "timestep " + num(ice.period() / 100.0),
+        std::string("compute e all dust/energy"), std::string("thermo 0")})
+    l.push_back(c);
+  return l;
+}
+#endif
+
 }    // namespace
 
-TEST(KokkosTest, PairMatchesCpuPerStep)
-{
 #ifndef DUSTAGG_KOKKOS
-  GTEST_SKIP() << "skipped: no Kokkos build (configure with -D DUSTAGG_KOKKOS=ON against a LAMMPS with KOKKOS)";
+#define KOKKOS_TEST(name) \
+  TEST(KokkosTest, name) { GTEST_SKIP() << "skipped: no Kokkos build (configure with -D DUSTAGG_KOKKOS=ON against a LAMMPS with KOKKOS)"; } \
+  [[maybe_unused]] static void name##_unused()
 #else
-  // two LAMMPS instances cannot hold the plugin at once: run them one after the other
-  struct Trace {
-    std::vector<std::vector<double>> f, t;
-    std::vector<double> energy;
-  };
-  auto trace = [&](const std::vector<const char *> &args) {
-    Trace tr;
-    Lmp L(MPI_COMM_WORLD, false, args);
-    L.cmds(scene());
-    // advance until the clusters touch (tangential energy appears), then every step over 100 steps, then the
-    // state after the collision (inelastic events in all channels)
-    L.cmd("run 0 post no");
-    for (int k = 0; k < 60 && !(L.equal("c_e[7]+c_e[8]") > 0.0); ++k) L.cmd("run 50 post no");
-    EXPECT_GT(L.equal("c_e[7]+c_e[8]"), 0.0);
-    L.cmd("run 100 post no");
-    for (int step = 0; step < 100; ++step) {
-      L.cmd("run 1 post no");
-      tr.f.push_back(L.gather("f"));
-      tr.t.push_back(L.gather("torque"));
+#define KOKKOS_TEST(name) TEST(KokkosTest, name)
+#endif
+
+// two monomers colliding (CPU with newton on and off against kk, which needs newton off)
+KOKKOS_TEST(TwoMonomerCollision)
+{
+#ifdef DUSTAGG_KOKKOS
+  for (const char *newton : {"off", "on"}) {
+    const Trace cpu = run_trace(Spec{two_monomers(newton)}, {});
+    const Trace kk = run_trace(Spec{two_monomers("off")}, KK);
+    compare((std::string("two monomers, cpu newton ") + newton).c_str(), cpu, kk);
+  }
+#endif
+}
+
+KOKKOS_TEST(Rolling)
+{
+#ifdef DUSTAGG_KOKKOS
+  Spec sp{rolling("off")};
+  sp.pre = 0;
+  const Trace cpu = run_trace(sp, {});
+  const Trace kk = run_trace(sp, KK);
+  compare("rolling", cpu, kk);
+  EXPECT_GT(cpu.energy[9], 0.0);    // rolling dissipation
+#endif
+}
+
+// two 27-monomer clusters: the first version's test, now with every per-atom quantity
+KOKKOS_TEST(SmallClusters)
+{
+#ifdef DUSTAGG_KOKKOS
+  Spec sp{clusters(3, "off")};
+  const Trace cpu = run_trace(sp, {});
+  const Trace kk = run_trace(sp, KK);
+  compare("2 x 27 monomers", cpu, kk);
+#endif
+}
+
+// two 512-monomer clusters (1024 monomers), all channels, inelastic events
+KOKKOS_TEST(LargeClusters)
+{
+#ifdef DUSTAGG_KOKKOS
+  Spec sp{clusters(8, "off")};
+  sp.after = 1500;
+  const Trace cpu = run_trace(sp, {});
+  const Trace kk = run_trace(sp, KK);
+  // after the window the collision is chaotic: round-off grows, energies agree to 1e-6
+  compare("2 x 512 monomers", cpu, kk, 1e-6);
+#endif
+}
+
+// a spinning cluster hits a wall (fix wall/dust/kk against fix wall/dust), with the wall's output
+KOKKOS_TEST(Wall)
+{
+#ifdef DUSTAGG_KOKKOS
+  Spec sp{wall_scene()};
+  sp.extra = {"f_w[1][1]", "f_w[1][2]", "f_w[1][4]"};
+  const Trace cpu = run_trace(sp, {});
+  const Trace kk = run_trace(sp, KK);
+  compare("cluster on a wall", cpu, kk, 1e-8);
+  EXPECT_GT(cpu.extra[2], 0.0);    // contacts with the wall at the end
+#endif
+}
+
+// restart files: kk -> CPU and CPU -> kk continue the run as an uninterrupted CPU run does (a spinning, sliding
+// contact; a cluster on a wall with wall history and wall restart data); CPU -> CPU is the control
+KOKKOS_TEST(RestartBothWays)
+{
+#ifdef DUSTAGG_KOKKOS
+  const std::string file = std::string(DUSTAGG_SCRATCH) + "/kokkos.restart";
+  const double a = 2.0 * ice.r - ice.scales().delta0;
+  for (int sc = 0; sc < 2; ++sc) {
+    const auto scene = sc == 0 ? two_monomers("off") : wall_scene();
+    const int n1 = sc == 0 ? 600 : 400, n2 = 600;
+    std::vector<std::string> redefine = {"comm_modify vel yes", "neighbor 2e-8 bin",
+                                         "neigh_modify delay 0 every 1 check yes", "fix nve all nve/sphere",
+                                         "fix q all dust/orient"};
+    if (sc == 1) redefine.push_back(WALL_FIX + num(-4.0 * a));
+    redefine.insert(redefine.end(), {"compute e all dust/energy", "thermo 0"});
+    auto finish = [&](Lmp &L) {
+      State s = gather_state(L);
+      std::vector<double> e;
+      for (int k = 1; k <= 13; ++k) e.push_back(L.equal("c_e[" + std::to_string(k) + "]"));
+      if (sc == 1) e.push_back(L.equal("f_w[1][1]"));
+      return std::make_pair(s, e);
+    };
+    auto final_state = [&](const std::vector<const char *> &first, const std::vector<const char *> &second) {
+      {
+        Lmp L(MPI_COMM_WORLD, false, first);
+        L.cmds(scene);
+        L.cmd("run " + std::to_string(n1) + " post no");
+        L.cmd("write_restart " + file);
+      }
+      Lmp L(MPI_COMM_WORLD, false, second);
+      L.cmd("read_restart " + file);
+      L.cmds(redefine);
+      L.cmd("run " + std::to_string(n2) + " post no");
+      return finish(L);
+    };
+    // reference: CPU without a restart (the same two runs)
+    std::pair<State, std::vector<double>> ref;
+    {
+      Lmp L;
+      L.cmds(scene);
+      L.cmd("run " + std::to_string(n1) + " post no");
+      L.cmd("run " + std::to_string(n2) + " post no");
+      ref = finish(L);
     }
-    L.cmd("run 1000 post no");
-    for (int k : {2, 3, 4, 6, 7, 8, 9, 10, 11, 12}) tr.energy.push_back(L.equal("c_e[" + std::to_string(k) + "]"));
-    EXPECT_GT(L.equal("c_e[10]+c_e[11]+c_e[12]"), 0.0);
-    return tr;
-  };
-  const Trace cpu = trace({});
-  const Trace kk = trace({"-k", "on", "t", "2", "-sf", "kk", "-pk", "kokkos", "neigh", "half", "newton", "off"});
-  double worst = 0.0, worst_t = 0.0;
-  for (size_t s = 0; s < cpu.f.size(); ++s) {
-    double fscale = 0.0, tscale = 0.0;
-    for (double v : cpu.f[s]) fscale = std::max(fscale, std::fabs(v));
-    for (double v : cpu.t[s]) tscale = std::max(tscale, std::fabs(v));
-    for (size_t i = 0; i < cpu.f[s].size(); ++i) {
-      worst = std::max(worst, std::fabs(cpu.f[s][i] - kk.f[s][i]) / fscale);
-      if (tscale > 0) worst_t = std::max(worst_t, std::fabs(cpu.t[s][i] - kk.t[s][i]) / tscale);
+    const auto &eref = ref.second;
+    EXPECT_GT(eref[9] + eref[10] + eref[11], 0.0);
+    for (int dir = 0; dir < 3; ++dir) {
+      const auto [s, e] = dir == 0 ? final_state(KK, {}) : dir == 1 ? final_state({}, KK) : final_state({}, {});
+      const std::string what = std::string(sc == 0 ? "two monomers " : "wall ") +
+                               (dir == 0 ? "kk -> cpu" : dir == 1 ? "cpu -> kk" : "cpu -> cpu");
+      auto rel = [](const std::vector<double> &a, const std::vector<double> &b) {
+        double scale = 0, w = 0;
+        for (double x : a) scale = std::max(scale, std::fabs(x));
+        for (size_t i = 0; i < a.size(); ++i) w = std::max(w, std::fabs(a[i] - b[i]) / scale);
+        return w;
+      };
+      const double wx = rel(ref.first.x, s.x), wv = rel(ref.first.v, s.v), ww = rel(ref.first.omega, s.omega),
+                   wq = rel(ref.first.quat, s.quat);
+      EXPECT_LT(wx, 1e-12) << what;
+      EXPECT_LT(wv, 1e-9) << what;
+      EXPECT_LT(ww, 1e-9) << what;
+      EXPECT_LT(wq, 1e-12) << what;
+      for (size_t k = 0; k < e.size(); ++k)
+        EXPECT_NEAR(e[k], eref[k], 1e-9 * std::max(std::fabs(eref[k]), 1e-6 * eref[0])) << what << " entry " << k;
+      printf("[ kokkos ] restart %s: x %.1e v %.1e omega %.1e quat %.1e\n", what.c_str(), wx, wv, ww, wq);
     }
   }
-  EXPECT_LT(worst, 1e-10);
-  EXPECT_LT(worst_t, 1e-10);
-  for (size_t k = 0; k < cpu.energy.size(); ++k)
-    EXPECT_NEAR(kk.energy[k], cpu.energy[k], 1e-9 * std::max(std::fabs(cpu.energy[k]), 1e-30)) << k;
-  printf("[ kokkos ] max relative difference per step: forces %.2e, torques %.2e\n", worst, worst_t);
+#endif
+}
+
+// 2 MPI ranks (ctest kokkos_np2): clusters drifting through a periodic box cross the rank boundary, so atoms
+// migrate with their contact history, orientations and wall-free state; kk against CPU on the same 2 ranks.
+// 'comm device' makes the kk run use the Kokkos exchange (pack_exchange_kokkos) of the fixes.
+KOKKOS_TEST(MigrationAcrossRanks)
+{
+#ifdef DUSTAGG_KOKKOS
+  int nprocs = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  const double a = 2.0 * ice.r - ice.scales().delta0;
+  // a common drift of half the box length (4.4 (n + 2) a, clusters()) per run: every atom crosses a rank boundary
+  const int nsteps = 3000;
+  const double drift = 0.5 * 4.4 * 6 * a / (nsteps * ice.period() / 100.0);
+  Spec sp{clusters(4, "off", "p p p", drift)};
+  sp.after = nsteps;
+  sp.extra = {"count(all)"};
+  const Trace cpu = run_trace(sp, {});
+  std::vector<const char *> kk = KK;
+  // one thread per rank under MPI (a separate process: Kokkos is initialized once per process, with the
+  // thread count of the first instance, so a single process keeps the count of the other tests)
+  if (nprocs > 1) kk[3] = "1";
+  kk.insert(kk.end(), {"comm", "device"});
+  const Trace kkt = run_trace(sp, kk);
+  compare(nprocs > 1 ? "migration, 2 ranks" : "migration, 1 rank", cpu, kkt, 1e-6);
+  if (nprocs > 1) {
+    EXPECT_GT(kkt.migrated, 64) << "most of the 128 atoms change rank";
+    EXPECT_EQ(kkt.migrated, cpu.migrated);
+  }
 #endif
 }
 

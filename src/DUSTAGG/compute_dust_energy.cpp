@@ -70,8 +70,10 @@ void ComputeDustEnergy::compute_vector()
   one[0] += one[1];
   const double *et = pair->tangential_energy();
   double sendbuf[5] = {one[0], pair->eng_vdwl - et[0] - et[1] - et[2], et[0], et[1], et[2]}, recv[5];
-  for (auto *w : walls)
+  for (auto *w : walls) {
+    w->sync_output();
     for (int k = 0; k < 4; ++k) sendbuf[1 + k] += w->energy[k];
+  }
   MPI_Allreduce(sendbuf, recv, 5, MPI_DOUBLE, MPI_SUM, world);
   double book[PairDustJKR::NBOOK];
   pair->fix_book->totals(book);

@@ -6,6 +6,9 @@
 
 #include "comm.h"
 #include "error.h"
+#include "force.h"
+#include "modify.h"
+#include "pair.h"
 #include "utils.h"
 
 using namespace LAMMPS_NS;
@@ -34,8 +37,16 @@ int FixDustBook::setmask()
   return 0;
 }
 
-void FixDustBook::totals(double *out) const
+void FixDustBook::flush()
 {
+  if (auto *s = dynamic_cast<DustBookSource *>(force->pair)) s->flush_book(book);
+  for (auto *f : modify->get_fix_list())
+    if (auto *s = dynamic_cast<DustBookSource *>(f)) s->flush_book(book);
+}
+
+void FixDustBook::totals(double *out)
+{
+  flush();
   MPI_Allreduce(book, out, nbook, MPI_DOUBLE, MPI_SUM, world);
 }
 
@@ -63,6 +74,7 @@ void FixDustBook::restart(char *buf)
 
 double FixDustBook::compute_vector(int n)
 {
+  flush();
   double one = book[n], all = 0.0;
   MPI_Allreduce(&one, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;

@@ -17,6 +17,17 @@ FixStyle(DUST/BOOK,FixDustBook);
 
 namespace LAMMPS_NS {
 
+// a pair style or fix that keeps its share of the book elsewhere (the Kokkos styles keep it on the device):
+// flush_book adds what it holds to 'book' and clears it.  The book finds its sources itself (the pair style and
+// every fix) before it is read, so no pointer outlives a style.
+class DustBookSource {
+ public:
+  virtual void flush_book(double *book) = 0;
+
+ protected:
+  ~DustBookSource() = default;    // never deleted through this base
+};
+
 class FixDustBook : public Fix {
  public:
   FixDustBook(class LAMMPS *, int, char **);
@@ -29,8 +40,10 @@ class FixDustBook : public Fix {
   int nbook;
   double *book;    // this rank's share of each entry
 
-  // sum over ranks
-  void totals(double *out) const;
+  // sum over ranks (flushes the sources first)
+  void totals(double *out);
+  // bring the sources' shares into 'book'
+  void flush();
 };
 
 }    // namespace LAMMPS_NS

@@ -28,6 +28,8 @@ class FixDustOrient : public Fix {
   void pre_force(int) override;
   void reset_dt() override;
   void *extract(const char *, int &) override;
+  // makes the host copy of quat current (the Kokkos variant keeps it on the device); host readers call it
+  virtual void sync_host() {}
 
   double memory_usage() override;
   void grow_arrays(int) override;
@@ -44,7 +46,7 @@ class FixDustOrient : public Fix {
 
   double **quat;    // (e0, e1, e2, e3) per atom, owned and ghost
 
- private:
+ protected:
   double dt;
   void randomize(int seed);
 };

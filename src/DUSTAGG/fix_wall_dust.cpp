@@ -324,6 +324,7 @@ template <class Normal, class Damping, int CH> void FixWallDust::eval()
   int *type = atom->type, *mask = atom->mask;
   const int nlocal = atom->nlocal, ntp1 = atom->ntypes + 1;
   const bool history_update = (update->setupflag == 0);
+  if (CH) fix_orient->sync_host();
   double **quat = CH ? fix_orient->quat : nullptr;
   const WallLayout layout{off_damp, off_ptr, off_anchor, off_twist, hw};
   double book_acc[Book::N] = {0, 0, 0, 0, 0, 0, 0};
@@ -406,6 +407,7 @@ template <class Normal, class Damping, int CH> void FixWallDust::eval()
 
 double FixWallDust::compute_array(int i, int j)
 {
+  sync_output();
   const Wall &w = walls[i];
   if (j < 3) return w.force[j];
   if (j == 3) return w.ncontact;
@@ -418,6 +420,7 @@ double FixWallDust::compute_array(int i, int j)
 
 void FixWallDust::write_restart(FILE *fp)
 {
+  sync_output();
   std::vector<double> buf;
   buf.push_back(nwall);
   buf.push_back((double) step_ref);    // exact below 2^53 steps

@@ -48,6 +48,8 @@ class FixWallDust : public Fix {
 
   // this rank's elastic energies of wall contacts at the last force evaluation: U_N, U_r, U_s, U_t
   double energy[4];
+  // brings energy[] and the wall forces up to date (the Kokkos variant keeps them on the device)
+  virtual void sync_output() {}
 
   struct Wall {
     double point0[3];      // a point of the plane at creation
@@ -69,7 +71,15 @@ class FixWallDust : public Fix {
     int ncontact;
   };
 
- private:
+  struct WallType {    // per wall and atom type (read by the Kokkos kernel too)
+    DustAgg::ContactMaterial cm;
+    double xi_crit, rolling_mod, sliding_mod, twisting_mod, crit_sliding_mod;
+    double r_cached;
+    DustAgg::ContactScales sc;
+    DustAgg::TangentialParams tp;
+  };
+
+ protected:
   std::vector<Wall> walls;
   int nwall;
   int hw;                  // history doubles per atom and wall
@@ -83,13 +93,6 @@ class FixWallDust : public Fix {
   class FixDustBook *fix_book;
   std::vector<double> forces_all;    // reduction buffer
 
-  struct WallType {    // per wall and atom type
-    DustAgg::ContactMaterial cm;
-    double xi_crit, rolling_mod, sliding_mod, twisting_mod, crit_sliding_mod;
-    double r_cached;
-    DustAgg::ContactScales sc;
-    DustAgg::TangentialParams tp;
-  };
   std::vector<WallType> wall_type;
 
   void layout();

@@ -434,6 +434,7 @@ template <class Normal, class Damping, int CH, int EVFLAG, int NEWTON_PAIR> void
   const bool history_update = (update->setupflag == 0);
   const int nh = size_history;
   const ContactLayout layout{off_damp, off_ptr, off_twist, size_history};
+  if (CH) fix_orient->sync_host();
   double **quat = CH ? fix_orient->quat : nullptr;
 
   int *ilist = list->ilist;
@@ -595,6 +596,7 @@ double PairDustJKR::single(int i, int j, int itype, int jtype, double rsq, doubl
     const double sh = (h[0] > 0.0) ? 1.0 : -1.0;
     if (channels & (CH_ROLL | CH_SLIDE)) {
       double n1[3], n2[3], xi[3], zeta[3];
+      fix_orient->sync_host();
       load_pointers(&h[off_ptr], sh, fix_orient->quat[a], fix_orient->quat[b], n1, n2);
       rolling_displacement(n1, n2, nab, reduced_radius(radius[a], radius[b]), xi);
       sliding_displacement(n1, n2, nab, radius[a], radius[b], zeta);
@@ -613,6 +615,7 @@ void *PairDustJKR::extract(const char *str, int &dim)
   dim = 0;
   if (strcmp(str, "dust_book") == 0 && fix_book) {
     dim = 1;
+    fix_book->flush();    // the Kokkos styles' device shares
     return (void *) fix_book->book;
   }
   if (strcmp(str, "size_history") == 0) return (void *) &size_history;    // int: doubles per contact

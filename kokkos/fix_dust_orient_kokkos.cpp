@@ -1,0 +1,275 @@
+/* ----------------------------------------------------------------------
+   DUSTAGG: fix dust/orient/kk (see fix_dust_orient_kokkos.h)
+
+   Per step nothing crosses between host and device: post_integrate rotates the owned quaternions on the device,
+   pre_force (base class) calls comm->forward_comm(this), which CommKokkos runs on the device because
+   forward_comm_device is set, exchange and sort use the *_kokkos entry points.  The host copy is synchronized in
+   end_of_step on output steps only, and on demand (sync_host) for restart files and host styles.
+------------------------------------------------------------------------- */
+
+#include "fix_dust_orient_kokkos.h"
+
+#include "atom_kokkos.h"
+#include "atom_masks.h"
+#include "dust_contact_core.h"
+#include "memory_kokkos.h"
+#include "output.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+template <class DeviceType>
+FixDustOrientKokkos<DeviceType>::FixDustOrientKokkos(LAMMPS *lmp, int narg, char **arg) :
+    FixDustOrient(lmp, narg, arg)
+{
+  kokkosable = 1;
+  atomKK = (AtomKokkos *) atom;
+  execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
+  forward_comm_device = exchange_comm_device = sort_device = 1;
+  datamask_read = OMEGA_MASK | MASK_MASK;
+  datamask_modify = EMPTY_MASK;
+
+  // the base class filled a plain array (init identity | random | variables): move it into the DualView
+  const int nmax = atom->nmax, nlocal = atom->nlocal;
+  double **plain = quat;
+  quat = nullptr;
+  memoryKK->create_kokkos(k_quat, quat, nmax, 4, "dust/orient/kk:quat");
+  for (int i = 0; i < nmax; ++i)
+    for (int k = 0; k < 4; ++k) quat[i][k] = (i < nlocal) ? plain[i][k] : (k == 0 ? 1.0 : 0.0);
+  memory->destroy(plain);
+  array_atom = quat;
+  k_quat.modify_host();
+}
+
+// restart files carry the CPU style name, so that kk and CPU styles read each other's: per-atom restart data
+// is matched by fix ID and style, and Modify sets the suffixed name after the constructor, before this call
+template <class DeviceType> void FixDustOrientKokkos<DeviceType>::post_constructor()
+{
+  delete[] style;
+  style = utils::strdup("dust/orient");
+}
+
+template <class DeviceType> FixDustOrientKokkos<DeviceType>::~FixDustOrientKokkos()
+{
+  if (copymode) return;
+  memoryKK->destroy_kokkos(k_quat, quat);
+  quat = nullptr;    // the base destructor frees nothing then
+}
+
+template <class DeviceType> int FixDustOrientKokkos<DeviceType>::setmask()
+{
+  return FixDustOrient::setmask() | END_OF_STEP;
+}
+
+template <class DeviceType> typename ArrayTypes<DeviceType>::t_float_2d FixDustOrientKokkos<DeviceType>::device_quat()
+{
+  k_quat.template sync<DeviceType>();
+  return k_quat.template view<DeviceType>();
+}
+
+// q(t+dt) from omega(t+dt/2), on the device (the same core function as the CPU fix)
+template <class DeviceType> void FixDustOrientKokkos<DeviceType>::post_integrate()
+{
+  atomKK->sync(execution_space, datamask_read);
+  k_quat.template sync<DeviceType>();
+  auto q = k_quat.template view<DeviceType>();
+  auto omega = atomKK->k_omega.template view<DeviceType>();
+  auto mask = atomKK->k_mask.template view<DeviceType>();
+  const int bit = groupbit;
+  const double step = dt;
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<DeviceType>(0, atom->nlocal), KOKKOS_LAMBDA(const int i) {
+        if (!(mask[i] & bit)) return;
+        double qi[4] = {q(i, 0), q(i, 1), q(i, 2), q(i, 3)};
+        const double wi[3] = {omega(i, 0), omega(i, 1), omega(i, 2)};
+        DustAgg::quat_rotate_step(qi, wi, step);
+        for (int k = 0; k < 4; ++k) q(i, k) = qi[k];
+      });
+  k_quat.template modify<DeviceType>();
+}
+
+// host copy for dumps and thermo output of f_ID (read after end_of_step on output steps)
+template <class DeviceType> void FixDustOrientKokkos<DeviceType>::end_of_step()
+{
+  if (update->ntimestep == output->next) sync_host();
+}
+
+template <class DeviceType> void FixDustOrientKokkos<DeviceType>::sync_host()
+{
+  k_quat.sync_host();
+}
+
+template <class DeviceType> void *FixDustOrientKokkos<DeviceType>::extract(const char *str, int &dim)
+{
+  if (strcmp(str, "quat") == 0) sync_host();
+  return FixDustOrient::extract(str, dim);
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType> void FixDustOrientKokkos<DeviceType>::grow_arrays(int nmax)
+{
+  k_quat.sync_host();    // reallocate from the current host data
+  memoryKK->grow_kokkos(k_quat, quat, nmax, 4, "dust/orient/kk:quat");
+  k_quat.modify_host();
+  array_atom = quat;
+}
+
+template <class DeviceType> void FixDustOrientKokkos<DeviceType>::copy_arrays(int i, int j, int delflag)
+{
+  k_quat.sync_host();
+  FixDustOrient::copy_arrays(i, j, delflag);
+  k_quat.modify_host();
+}
+
+template <class DeviceType> void FixDustOrientKokkos<DeviceType>::set_arrays(int i)
+{
+  k_quat.sync_host();
+  FixDustOrient::set_arrays(i);
+  k_quat.modify_host();
+}
+
+template <class DeviceType> int FixDustOrientKokkos<DeviceType>::pack_exchange(int i, double *buf)
+{
+  k_quat.sync_host();
+  return FixDustOrient::pack_exchange(i, buf);
+}
+
+template <class DeviceType> int FixDustOrientKokkos<DeviceType>::unpack_exchange(int nlocal, double *buf)
+{
+  k_quat.sync_host();
+  const int n = FixDustOrient::unpack_exchange(nlocal, buf);
+  k_quat.modify_host();
+  return n;
+}
+
+template <class DeviceType> int FixDustOrientKokkos<DeviceType>::pack_restart(int i, double *buf)
+{
+  k_quat.sync_host();
+  return FixDustOrient::pack_restart(i, buf);
+}
+
+template <class DeviceType> void FixDustOrientKokkos<DeviceType>::unpack_restart(int nlocal, int nth)
+{
+  k_quat.sync_host();
+  FixDustOrient::unpack_restart(nlocal, nth);
+  k_quat.modify_host();
+}
+
+// host (classic) communication paths
+template <class DeviceType>
+int FixDustOrientKokkos<DeviceType>::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
+{
+  k_quat.sync_host();
+  return FixDustOrient::pack_forward_comm(n, list, buf, pbc_flag, pbc);
+}
+
+template <class DeviceType> void FixDustOrientKokkos<DeviceType>::unpack_forward_comm(int n, int first, double *buf)
+{
+  k_quat.sync_host();
+  FixDustOrient::unpack_forward_comm(n, first, buf);
+  k_quat.modify_host();
+}
+
+/* ----------------------------------------------------------------------
+   device communication: ghosts (forward), migration (exchange), sorting
+------------------------------------------------------------------------- */
+
+template <class DeviceType>
+int FixDustOrientKokkos<DeviceType>::pack_forward_comm_kokkos(int n, DAT::tdual_int_1d k_sendlist,
+                                                             DAT::tdual_xfloat_1d &k_buf, int, int *)
+{
+  k_quat.template sync<DeviceType>();
+  auto q = k_quat.template view<DeviceType>();
+  auto list = k_sendlist.template view<DeviceType>();
+  auto buf = k_buf.template view<DeviceType>();
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<DeviceType>(0, n), KOKKOS_LAMBDA(const int m) {
+        const int j = list(m);
+        for (int k = 0; k < 4; ++k) buf(4 * m + k) = q(j, k);
+      });
+  return 4 * n;
+}
+
+template <class DeviceType>
+void FixDustOrientKokkos<DeviceType>::unpack_forward_comm_kokkos(int n, int first, DAT::tdual_xfloat_1d &k_buf)
+{
+  k_quat.template sync<DeviceType>();
+  auto q = k_quat.template view<DeviceType>();
+  auto buf = k_buf.template view<DeviceType>();
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<DeviceType>(0, n), KOKKOS_LAMBDA(const int m) {
+        for (int k = 0; k < 4; ++k) q(first + m, k) = buf(4 * m + k);
+      });
+  k_quat.template modify<DeviceType>();
+}
+
+// atom d_sendlist(m) leaves: its quaternion goes to slot m of the buffer, the atom copied into its place
+// (d_copylist(m) >= 0) brings its own
+template <class DeviceType>
+int FixDustOrientKokkos<DeviceType>::pack_exchange_kokkos(const int &nsend, DAT::tdual_xfloat_2d &k_buf,
+                                                         DAT::tdual_int_1d k_sendlist, DAT::tdual_int_1d k_copylist,
+                                                         ExecutionSpace)
+{
+  k_quat.template sync<DeviceType>();
+  k_buf.template sync<DeviceType>();
+  k_sendlist.template sync<DeviceType>();
+  k_copylist.template sync<DeviceType>();
+  auto q = k_quat.template view<DeviceType>();
+  auto send = k_sendlist.template view<DeviceType>();
+  auto copy = k_copylist.template view<DeviceType>();
+  typename AT::t_xfloat_1d_um buf(k_buf.template view<DeviceType>().data(), k_buf.extent(0) * k_buf.extent(1));
+  const int ns = nsend;
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<DeviceType>(0, ns), KOKKOS_LAMBDA(const int m) {
+        const int i = send(m);
+        for (int k = 0; k < 4; ++k) buf(4 * m + k) = q(i, k);
+        const int j = copy(m);
+        if (j > -1)
+          for (int k = 0; k < 4; ++k) q(i, k) = q(j, k);
+      });
+  k_quat.template modify<DeviceType>();
+  return 4 * nsend;
+}
+
+// received atom m went to local slot d_indices(m) (or was dropped, -1); the first nrecv1 atoms came from one
+// neighbor, whose fix data fills the first nextrarecv1 doubles, the rest from the other
+template <class DeviceType>
+void FixDustOrientKokkos<DeviceType>::unpack_exchange_kokkos(DAT::tdual_xfloat_2d &k_buf,
+                                                            DAT::tdual_int_1d &k_indices, int nrecv, int nrecv1,
+                                                            int nextrarecv1, ExecutionSpace)
+{
+  k_quat.template sync<DeviceType>();
+  auto q = k_quat.template view<DeviceType>();
+  auto index = k_indices.template view<DeviceType>();
+  typename AT::t_xfloat_1d_um buf(k_buf.template view<DeviceType>().data(), k_buf.extent(0) * k_buf.extent(1));
+  const int n1 = nrecv1, e1 = nextrarecv1;
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<DeviceType>(0, nrecv), KOKKOS_LAMBDA(const int m) {
+        const int i = index(m);
+        if (i < 0) return;
+        const int off = (m < n1) ? 4 * m : e1 + 4 * (m - n1);
+        for (int k = 0; k < 4; ++k) q(i, k) = buf(off + k);
+      });
+  k_quat.template modify<DeviceType>();
+}
+
+template <class DeviceType>
+void FixDustOrientKokkos<DeviceType>::sort_kokkos(Kokkos::BinSort<KeyViewType, BinOp> &sorter)
+{
+  // AtomKokkos sorts on the device (LMPDeviceType)
+  k_quat.sync_device();
+  sorter.sort(LMPDeviceType(), k_quat.d_view);
+  k_quat.modify_device();
+}
+
+namespace LAMMPS_NS {
+template class FixDustOrientKokkos<LMPDeviceType>;
+#ifdef LMP_KOKKOS_GPU
+template class FixDustOrientKokkos<LMPHostType>;
+#endif
+}    // namespace LAMMPS_NS

@@ -1,0 +1,245 @@
+/* ----------------------------------------------------------------------
+   DUSTAGG: fix wall/dust/kk (see fix_wall_dust_kokkos.h)
+------------------------------------------------------------------------- */
+
+#include "fix_wall_dust_kokkos.h"
+
+#include "atom_kokkos.h"
+#include "atom_masks.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_dust_orient_kokkos.h"
+#include "memory_kokkos.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace DustAgg;
+
+template <class DeviceType>
+FixWallDustKokkos<DeviceType>::FixWallDustKokkos(LAMMPS *lmp, int narg, char **arg) :
+    FixWallDust(lmp, narg, arg), fix_orientKK(nullptr), nlaunch(0), nlaunch_synced(-1), prev_pending(false)
+{
+  if (nwall > DustKK::MAXWALL)
+    error->all(FLERR, "Fix wall/dust/kk supports at most {} walls per fix (this one has {}): use several fixes",
+               DustKK::MAXWALL, nwall);
+  kokkosable = 1;
+  atomKK = (AtomKokkos *) atom;
+  execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
+  exchange_comm_device = sort_device = 1;
+  datamask_read = X_MASK | V_MASK | OMEGA_MASK | F_MASK | TORQUE_MASK | RADIUS_MASK | RMASS_MASK | TYPE_MASK | MASK_MASK;
+  datamask_modify = F_MASK | TORQUE_MASK;
+
+  // the base class made a plain history array (all zero): replace it by the DualView
+  memory->destroy(whist);
+  whist = nullptr;
+  memoryKK->create_kokkos(k_whist, whist, atom->nmax, nwall * hw, "wall/dust/kk:history");
+  for (int i = 0; i < atom->nmax; ++i)
+    for (int m = 0; m < nwall * hw; ++m) whist[i][m] = 0.0;
+  k_whist.modify_host();
+
+  d_acc = Kokkos::View<DustKK::Acc<DustKK::WALL_ACC>, DeviceType>("wall/dust/kk:acc");
+  d_book = Kokkos::View<double[DustAgg::Book::N], DeviceType>("wall/dust/kk:book");
+  d_last = Kokkos::View<double[DustKK::WALL_LAST], DeviceType>("wall/dust/kk:last");
+  d_prev = Kokkos::View<double[3 * DustKK::MAXWALL], DeviceType>("wall/dust/kk:prev");
+}
+
+// restart files carry the CPU style name, so that kk and CPU styles read each other's: per-atom restart data
+// is matched by fix ID and style, and Modify sets the suffixed name after the constructor, before this call
+template <class DeviceType> void FixWallDustKokkos<DeviceType>::post_constructor()
+{
+  delete[] style;
+  style = utils::strdup("wall/dust");
+}
+
+template <class DeviceType> FixWallDustKokkos<DeviceType>::~FixWallDustKokkos()
+{
+  if (copymode) return;
+  memoryKK->destroy_kokkos(k_whist, whist);
+  whist = nullptr;
+}
+
+template <class DeviceType> void FixWallDustKokkos<DeviceType>::init()
+{
+  FixWallDust::init();
+  fix_orientKK = dynamic_cast<FixDustOrientKokkos<DeviceType> *>(fix_orient);
+  if (pair->channel_bits() && !fix_orientKK)
+    error->all(FLERR, "Fix wall/dust/kk with rolling, sliding or twisting needs fix dust/orient/kk (use -sf kk)");
+  d_wall_type = Kokkos::View<WallType *, DeviceType>("wall/dust/kk:wall_type", wall_type.size());
+  auto h = Kokkos::create_mirror_view(d_wall_type);
+  for (size_t k = 0; k < wall_type.size(); ++k) h(k) = wall_type[k];
+  Kokkos::deep_copy(d_wall_type, h);
+}
+
+// a restart gave the last force on the particles (wall work): it goes to the device before the next step
+template <class DeviceType> void FixWallDustKokkos<DeviceType>::restart(char *buf)
+{
+  FixWallDust::restart(buf);
+  prev_pending = true;
+}
+
+template <class DeviceType> void FixWallDustKokkos<DeviceType>::post_force(int)
+{
+  if (!update->setupflag) update_walls();
+  atomKK->sync(execution_space, datamask_read);
+  if (prev_pending) {
+    auto h = Kokkos::create_mirror_view(d_prev);
+    for (int k = 0; k < nwall; ++k)
+      for (int d = 0; d < 3; ++d) h(3 * k + d) = walls[k].force_rank_prev[d];
+    Kokkos::deep_copy(d_prev, h);
+    prev_pending = false;
+  }
+  const int normal = pair->normal(), damping = pair->damping();
+  if (normal == PairDustJKR::NORMAL_JKR) {
+    if (damping == PairDustJKR::DAMPING_NONE) launch_channels<NormalJKR, DampingNone>();
+    else if (damping == PairDustJKR::DAMPING_CONSTANT) launch_channels<NormalJKR, DampingConstant>();
+    else launch_channels<NormalJKR, DampingViscoelastic>();
+  } else {
+    if (damping == PairDustJKR::DAMPING_NONE) launch_channels<NormalDMT, DampingNone>();
+    else if (damping == PairDustJKR::DAMPING_CONSTANT) launch_channels<NormalDMT, DampingConstant>();
+    else launch_channels<NormalDMT, DampingViscoelastic>();
+  }
+  atomKK->modified(execution_space, datamask_modify);
+  ++nlaunch;
+}
+
+// the last step's wall forces (summed over ranks), contact counts and this rank's energies, once per step;
+// called on all ranks (thermo, compute dust/energy, write_restart)
+template <class DeviceType> void FixWallDustKokkos<DeviceType>::sync_output()
+{
+  if (nlaunch_synced == nlaunch) return;
+  nlaunch_synced = nlaunch;
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_last);
+  auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_prev);
+  std::vector<double> sum(4 * nwall);
+  for (int k = 0; k < 4 * nwall; ++k) sum[k] = h(k);
+  MPI_Allreduce(MPI_IN_PLACE, sum.data(), 4 * nwall, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < nwall; ++k) {
+    for (int d = 0; d < 3; ++d) {
+      walls[k].force[d] = sum[4 * k + d];
+      walls[k].force_rank_prev[d] = hp(3 * k + d);
+    }
+    walls[k].ncontact = (int) lround(sum[4 * k + 3]);
+  }
+  for (int m = 0; m < 4; ++m) energy[m] = h(4 * DustKK::MAXWALL + m);
+}
+
+template <class DeviceType> void FixWallDustKokkos<DeviceType>::flush_book(double *book)
+{
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_book);
+  for (int k = 0; k < DustAgg::Book::N; ++k) book[k] += h(k);
+  Kokkos::deep_copy(d_book, 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class DeviceType> void FixWallDustKokkos<DeviceType>::grow_arrays(int nmax)
+{
+  k_whist.sync_host();
+  memoryKK->grow_kokkos(k_whist, whist, nmax, nwall * hw, "wall/dust/kk:history");
+  k_whist.modify_host();
+}
+
+template <class DeviceType> void FixWallDustKokkos<DeviceType>::copy_arrays(int i, int j, int delflag)
+{
+  k_whist.sync_host();
+  FixWallDust::copy_arrays(i, j, delflag);
+  k_whist.modify_host();
+}
+
+template <class DeviceType> void FixWallDustKokkos<DeviceType>::set_arrays(int i)
+{
+  k_whist.sync_host();
+  FixWallDust::set_arrays(i);
+  k_whist.modify_host();
+}
+
+template <class DeviceType> int FixWallDustKokkos<DeviceType>::pack_exchange(int i, double *buf)
+{
+  k_whist.sync_host();
+  return FixWallDust::pack_exchange(i, buf);
+}
+
+template <class DeviceType> int FixWallDustKokkos<DeviceType>::unpack_exchange(int nlocal, double *buf)
+{
+  k_whist.sync_host();
+  const int n = FixWallDust::unpack_exchange(nlocal, buf);
+  k_whist.modify_host();
+  return n;
+}
+
+template <class DeviceType> int FixWallDustKokkos<DeviceType>::pack_restart(int i, double *buf)
+{
+  k_whist.sync_host();
+  return FixWallDust::pack_restart(i, buf);
+}
+
+template <class DeviceType> void FixWallDustKokkos<DeviceType>::unpack_restart(int nlocal, int nth)
+{
+  k_whist.sync_host();
+  FixWallDust::unpack_restart(nlocal, nth);
+  k_whist.modify_host();
+}
+
+// migration on the device: as fix dust/orient/kk, with nwall x hw doubles per atom
+template <class DeviceType>
+int FixWallDustKokkos<DeviceType>::pack_exchange_kokkos(const int &nsend, DAT::tdual_xfloat_2d &k_buf,
+                                                       DAT::tdual_int_1d k_sendlist, DAT::tdual_int_1d k_copylist,
+                                                       ExecutionSpace)
+{
+  k_whist.template sync<DeviceType>();
+  k_buf.template sync<DeviceType>();
+  k_sendlist.template sync<DeviceType>();
+  k_copylist.template sync<DeviceType>();
+  auto h = k_whist.template view<DeviceType>();
+  auto send = k_sendlist.template view<DeviceType>();
+  auto copy = k_copylist.template view<DeviceType>();
+  typename AT::t_xfloat_1d_um buf(k_buf.template view<DeviceType>().data(), k_buf.extent(0) * k_buf.extent(1));
+  const int n = nwall * hw, ns = nsend;
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<DeviceType>(0, ns), KOKKOS_LAMBDA(const int m) {
+        const int i = send(m);
+        for (int k = 0; k < n; ++k) buf(n * m + k) = h(i, k);
+        const int j = copy(m);
+        if (j > -1)
+          for (int k = 0; k < n; ++k) h(i, k) = h(j, k);
+      });
+  k_whist.template modify<DeviceType>();
+  return n * nsend;
+}
+
+template <class DeviceType>
+void FixWallDustKokkos<DeviceType>::unpack_exchange_kokkos(DAT::tdual_xfloat_2d &k_buf, DAT::tdual_int_1d &k_indices,
+                                                          int nrecv, int nrecv1, int nextrarecv1, ExecutionSpace)
+{
+  k_whist.template sync<DeviceType>();
+  auto h = k_whist.template view<DeviceType>();
+  auto index = k_indices.template view<DeviceType>();
+  typename AT::t_xfloat_1d_um buf(k_buf.template view<DeviceType>().data(), k_buf.extent(0) * k_buf.extent(1));
+  const int n = nwall * hw, n1 = nrecv1, e1 = nextrarecv1;
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<DeviceType>(0, nrecv), KOKKOS_LAMBDA(const int m) {
+        const int i = index(m);
+        if (i < 0) return;
+        const int off = (m < n1) ? n * m : e1 + n * (m - n1);
+        for (int k = 0; k < n; ++k) h(i, k) = buf(off + k);
+      });
+  k_whist.template modify<DeviceType>();
+}
+
+template <class DeviceType>
+void FixWallDustKokkos<DeviceType>::sort_kokkos(Kokkos::BinSort<KeyViewType, BinOp> &sorter)
+{
+  k_whist.sync_device();
+  sorter.sort(LMPDeviceType(), k_whist.d_view);
+  k_whist.modify_device();
+}
+
+namespace LAMMPS_NS {
+template class FixWallDustKokkos<LMPDeviceType>;
+#ifdef LMP_KOKKOS_GPU
+template class FixWallDustKokkos<LMPHostType>;
+#endif
+}    // namespace LAMMPS_NS

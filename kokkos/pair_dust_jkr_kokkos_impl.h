@@ -1,0 +1,243 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   DUSTAGG: pair_style dust/jkr/kk -- the kernels.  Included by the instantiation files that CMake generates,
+   one per normal x damping law (each defines DUSTAGG_KK_NORMAL and DUSTAGG_KK_DAMPING and instantiates
+   launch_channels for both execution spaces).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_DUST_JKR_KOKKOS_IMPL_H
+#define LMP_PAIR_DUST_JKR_KOKKOS_IMPL_H
+
+#include "pair_dust_jkr_kokkos.h"
+
+#include "atom_kokkos.h"
+#include "dust_lammps.h"
+#include "fix_neigh_history_kokkos.h"
+#include "neigh_list_kokkos.h"
+#include "update.h"
+
+namespace LAMMPS_NS {
+namespace DustKK {
+
+using namespace DustAgg;
+
+// the sums of one launch: the book (always), then on energy/virial steps U_r U_s U_t, the pair energy, virial
+constexpr int NACC_EV = Book::N + 3 + 1 + 6;
+
+// one neighbor pair per contact as the CPU kernel (PairDustJKR::eval), on the device
+template <class DeviceType, class Normal, class Damping, int CH, int NEIGHFLAG, int EVFLAG> struct PairFunctor {
+  typedef DeviceType device_type;
+  typedef ArrayTypes<DeviceType> AT;
+  static constexpr int NACC = EVFLAG ? NACC_EV : Book::N;
+  typedef Acc<NACC> value_type;
+
+  typename AT::t_x_array_randomread x;
+  typename AT::t_v_array_randomread v, omega;
+  typename AT::t_f_array f, torque;
+  typename AT::t_int_1d_randomread type;
+  typename AT::t_tagint_1d_randomread tag;
+  typename AT::t_float_1d_randomread radius, rmass;
+  typename AT::t_neighbors_2d d_neighbors;
+  typename AT::t_int_1d_randomread d_ilist, d_numneigh;
+  typename AT::t_int_2d d_firstflag;
+  typename AT::t_float_2d d_firstvalue;
+  Kokkos::View<ContactMaterial *, DeviceType> mat;
+  Kokkos::View<PairDustJKR::TangentialMix *, DeviceType> tan;
+  typename AT::t_float_2d quat;
+  int ntp1, nlocal;
+  ContactLayout layout;
+  double dt;
+  bool history_update;
+  int twist_conv;
+  bool twist_inelastic;
+
+  KOKKOS_INLINE_FUNCTION void init(value_type &a) const
+  {
+    for (int k = 0; k < NACC; ++k) a.v[k] = 0.0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(value_type &a, const value_type &b) const
+  {
+    for (int k = 0; k < NACC; ++k) a.v[k] += b.v[k];
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int ii, value_type &acc) const
+  {
+    Kokkos::View<F_FLOAT *[3], typename DAT::t_f_array::array_layout, typename KKDevice<DeviceType>::value,
+                 Kokkos::MemoryTraits<AtomicF<NEIGHFLAG>::value>>
+        a_f = f, a_torque = torque;
+    const int i = d_ilist[ii];
+    const int itype = type[i];
+    const double ri = radius[i];
+    const int jnum = d_numneigh[i];
+    const int nh = layout.size;
+    PairContactInput in;
+    in.dt = dt;
+    in.history_update = history_update;
+    double qa[4], qb[4], wa[3], wb[3], h[12];
+    PairContactResult res;
+    double fi[3] = {0, 0, 0}, ti[3] = {0, 0, 0};
+
+    for (int jj = 0; jj < jnum; ++jj) {
+      const int j = d_neighbors(i, jj) & NEIGHMASK;
+      for (int k = 0; k < 3; ++k) in.dx[k] = x(i, k) - x(j, k);
+      const double radsum = ri + radius[j];
+      if (d_firstvalue(i, nh * jj) == 0.0 && dot3(in.dx, in.dx) >= radsum * radsum) {
+        d_firstflag(i, jj) = 0;
+        continue;
+      }
+      const int jtype = type[j];
+      const ContactMaterial cm = mat(itype * ntp1 + jtype);
+      const ContactScales sc = Normal::scales(reduced_radius(ri, radius[j]), cm);
+      TangentialParams tp;
+      if (CH) {
+        const auto &m = tan(itype * ntp1 + jtype);
+        tp = tangential_params(sc, cm, m.xi_crit, m.rolling_mod, m.sliding_mod, m.twisting_mod, m.crit_sliding_mod,
+                               twist_conv);
+        if (!twist_inelastic) tp.phi_crit = INFINITY;
+      }
+      in.s = (tag[i] < tag[j]) ? 1.0 : -1.0;
+      const int a = (in.s > 0.0) ? i : j, b = (in.s > 0.0) ? j : i;
+      for (int k = 0; k < 3; ++k) in.vij[k] = v(i, k) - v(j, k);
+      in.ra = radius[a];
+      in.rb = radius[b];
+      in.inv_mu = 1.0 / rmass[i] + 1.0 / rmass[j];
+      in.weight = (j < nlocal) ? 1.0 : 0.5;    // newton off
+      if (CH) {
+        for (int k = 0; k < 4; ++k) {
+          qa[k] = quat(a, k);
+          qb[k] = quat(b, k);
+        }
+        for (int k = 0; k < 3; ++k) {
+          wa[k] = omega(a, k);
+          wb[k] = omega(b, k);
+        }
+        in.qa = qa;
+        in.qb = qb;
+        in.wa = wa;
+        in.wb = wb;
+      }
+      for (int k = 0; k < nh; ++k) h[k] = d_firstvalue(i, nh * jj + k);
+
+      pair_contact<Normal, Damping, CH>(in, sc, cm, tp, layout, h, res);
+
+      for (int k = 0; k < nh; ++k) d_firstvalue(i, nh * jj + k) = h[k];
+      for (int k = 0; k < Book::N; ++k) acc.v[k] += res.book[k];
+      d_firstflag(i, jj) = res.touch ? 1 : 0;
+      if (!res.touch) continue;
+      for (int k = 0; k < 3; ++k) fi[k] += res.f_i[k];
+      if (j < nlocal)
+        for (int k = 0; k < 3; ++k) a_f(j, k) -= res.f_i[k];
+      if (CH) {
+        for (int k = 0; k < 3; ++k) ti[k] += res.t_i[k];
+        if (j < nlocal)
+          for (int k = 0; k < 3; ++k) a_torque(j, k) += res.t_j[k];
+      }
+      if (EVFLAG) {
+        const double w = in.weight;
+        for (int k = 0; k < 3; ++k) acc.v[Book::N + k] += w * res.u_tan[k];
+        acc.v[Book::N + 3] += w * (res.u_normal + res.u_tan[0] + res.u_tan[1] + res.u_tan[2]);
+        double *vir = &acc.v[Book::N + 4];
+        vir[0] += w * in.dx[0] * res.f_i[0];
+        vir[1] += w * in.dx[1] * res.f_i[1];
+        vir[2] += w * in.dx[2] * res.f_i[2];
+        vir[3] += w * in.dx[0] * res.f_i[1];
+        vir[4] += w * in.dx[0] * res.f_i[2];
+        vir[5] += w * in.dx[1] * res.f_i[2];
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      a_f(i, k) += fi[k];
+      if (CH) a_torque(i, k) += ti[k];
+    }
+  }
+};
+
+}    // namespace DustKK
+
+template <class DeviceType>
+template <class Normal, class Damping>
+void PairDustJKRKokkos<DeviceType>::launch_channels()
+{
+  DustAgg::dispatch_channel_bits(channels, [&](auto ch) { launch<Normal, Damping, decltype(ch)::value>(); });
+}
+
+template <class DeviceType>
+template <class Normal, class Damping, int CH>
+void PairDustJKRKokkos<DeviceType>::launch()
+{
+  using namespace DustKK;
+  auto *k_list = static_cast<NeighListKokkos<DeviceType> *>(list);
+  fix_historyKK->k_firstflag.template sync<DeviceType>();
+  fix_historyKK->k_firstvalue.template sync<DeviceType>();
+
+  auto fill = [&](auto &fu) {
+    fu.x = atomKK->k_x.view<DeviceType>();
+    fu.v = atomKK->k_v.view<DeviceType>();
+    fu.omega = atomKK->k_omega.view<DeviceType>();
+    fu.f = atomKK->k_f.view<DeviceType>();
+    fu.torque = atomKK->k_torque.view<DeviceType>();
+    fu.type = atomKK->k_type.view<DeviceType>();
+    fu.tag = atomKK->k_tag.view<DeviceType>();
+    fu.radius = atomKK->k_radius.view<DeviceType>();
+    fu.rmass = atomKK->k_rmass.view<DeviceType>();
+    fu.d_neighbors = k_list->d_neighbors;
+    fu.d_ilist = k_list->d_ilist;
+    fu.d_numneigh = k_list->d_numneigh;
+    fu.d_firstflag = fix_historyKK->k_firstflag.template view<DeviceType>();
+    fu.d_firstvalue = fix_historyKK->k_firstvalue.template view<DeviceType>();
+    fu.mat = d_material;
+    fu.tan = d_tangential;
+    fu.quat = d_quat;
+    fu.ntp1 = atom->ntypes + 1;
+    fu.nlocal = atom->nlocal;
+    fu.layout = ContactLayout{off_damp, off_ptr, off_twist, size_history};
+    fu.dt = dt;
+    fu.history_update = (update->setupflag == 0);
+    fu.twist_conv = twist_stiffness;
+    fu.twist_inelastic = (twisting_mode == CHANNEL_INELASTIC);
+  };
+  const Kokkos::RangePolicy<DeviceType> policy(0, list->inum);
+  if (evflag) {
+    // energy/virial step: the sums come to the host (book included)
+    Acc<NACC_EV> acc;
+    auto run = [&](auto fu) {
+      fill(fu);
+      Kokkos::parallel_reduce(policy, fu, acc);
+    };
+    if (neighflag == HALF) run(PairFunctor<DeviceType, Normal, Damping, CH, HALF, 1>());
+    else run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, 1>());
+    double *book = fix_book->book;
+    for (int k = 0; k < DustAgg::Book::N; ++k) book[k] += acc.v[k];
+    for (int k = 0; k < 3; ++k) eng_tangential[k] += acc.v[DustAgg::Book::N + k];
+    if (eflag_global) eng_vdwl += acc.v[DustAgg::Book::N + 3];
+    if (vflag_global)
+      for (int k = 0; k < 6; ++k) virial[k] += acc.v[DustAgg::Book::N + 4 + k];
+  } else {
+    // the book stays on the device: reduce into a device view, add it to d_book
+    auto acc = d_acc;
+    auto run = [&](auto fu) {
+      fill(fu);
+      Kokkos::parallel_reduce(policy, fu, acc);
+    };
+    if (neighflag == HALF) run(PairFunctor<DeviceType, Normal, Damping, CH, HALF, 0>());
+    else run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, 0>());
+    auto book = d_book;
+    Kokkos::parallel_for(
+        Kokkos::RangePolicy<DeviceType>(0, DustAgg::Book::N), KOKKOS_LAMBDA(const int k) { book(k) += acc().v[k]; });
+  }
+  fix_historyKK->k_firstflag.template modify<DeviceType>();
+  fix_historyKK->k_firstvalue.template modify<DeviceType>();
+}
+
+}    // namespace LAMMPS_NS
+
+// one instantiation file per law pair: DUSTAGG_KK_NORMAL, DUSTAGG_KK_DAMPING
+#if defined(DUSTAGG_KK_NORMAL) && defined(DUSTAGG_KK_DAMPING)
+namespace LAMMPS_NS {
+template void PairDustJKRKokkos<LMPDeviceType>::launch_channels<DustAgg::DUSTAGG_KK_NORMAL, DustAgg::DUSTAGG_KK_DAMPING>();
+#ifdef LMP_KOKKOS_GPU
+template void PairDustJKRKokkos<LMPHostType>::launch_channels<DustAgg::DUSTAGG_KK_NORMAL, DustAgg::DUSTAGG_KK_DAMPING>();
+#endif
+}    // namespace LAMMPS_NS
+#endif
+
+#endif
