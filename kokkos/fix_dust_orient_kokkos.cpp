@@ -269,7 +269,7 @@ void FixDustOrientKokkos<DeviceType>::sort_kokkos(Kokkos::BinSort<KeyViewType, B
 
 namespace LAMMPS_NS {
 template class FixDustOrientKokkos<LMPDeviceType>;
-#ifdef LMP_KOKKOS_GPU
+#if defined(LMP_KOKKOS_GPU) && !defined(DUSTAGG_KK_NO_HOST_VARIANTS)
 template class FixDustOrientKokkos<LMPHostType>;
 #endif
 }    // namespace LAMMPS_NS

@@ -8,6 +8,7 @@
 #include "atom_masks.h"
 #include "comm.h"
 #include "error.h"
+#include "dust_lammps.h"
 #include "fix_dust_orient_kokkos.h"
 #include "memory_kokkos.h"
 #include "update.h"
@@ -67,6 +68,22 @@ template <class DeviceType> void FixWallDustKokkos<DeviceType>::init()
   fix_orientKK = dynamic_cast<FixDustOrientKokkos<DeviceType> *>(fix_orient);
   if (pair->channel_bits() && !fix_orientKK)
     error->all(FLERR, "Fix wall/dust/kk with rolling, sliding or twisting needs fix dust/orient/kk (use -sf kk)");
+  // per wall and type, the scales at the type's radius where all its atoms share one (else computed per contact)
+  atomKK->sync(Host, RADIUS_MASK | TYPE_MASK);
+  const std::vector<double> rt = uniform_radius_per_type(lmp);
+  const int ntp1 = atom->ntypes + 1;
+  for (int k = 0; k < nwall; ++k)
+    for (int t = 1; t < ntp1; ++t) {
+      WallType &wt = wall_type[k * ntp1 + t];
+      wt.r_cached = rt[t];
+      if (rt[t] < 0.0) continue;
+      wt.sc = (pair->normal() == PairDustJKR::NORMAL_JKR) ? NormalJKR::scales(rt[t], wt.cm) : NormalDMT::scales(rt[t], wt.cm);
+      if (pair->channel_bits()) {
+        wt.tp = tangential_params(wt.sc, wt.cm, wt.xi_crit, wt.rolling_mod, wt.sliding_mod, wt.twisting_mod,
+                                  wt.crit_sliding_mod, twist_stiffness);
+        if (pair->channel_mode(PairDustJKR::CH_TWIST) != PairDustJKR::CHANNEL_INELASTIC) wt.tp.phi_crit = INFINITY;
+      }
+    }
   d_wall_type = Kokkos::View<WallType *, DeviceType>("wall/dust/kk:wall_type", wall_type.size());
   auto h = Kokkos::create_mirror_view(d_wall_type);
   for (size_t k = 0; k < wall_type.size(); ++k) h(k) = wall_type[k];
@@ -239,7 +256,7 @@ void FixWallDustKokkos<DeviceType>::sort_kokkos(Kokkos::BinSort<KeyViewType, Bin
 
 namespace LAMMPS_NS {
 template class FixWallDustKokkos<LMPDeviceType>;
-#ifdef LMP_KOKKOS_GPU
+#if defined(LMP_KOKKOS_GPU) && !defined(DUSTAGG_KK_NO_HOST_VARIANTS)
 template class FixWallDustKokkos<LMPHostType>;
 #endif
 }    // namespace LAMMPS_NS

@@ -65,13 +65,19 @@ template <class DeviceType, class Normal, class Damping, int CH> struct WallFunc
       if (whist(i, k * hw) == 0.0 && r - dist < 0.0) continue;    // no contact, none to be made
 
       const auto &wt = wall_type(k * ntp1 + type[i]);
-      // the wall limit: reduced radius R_w = r (sec. 9)
-      const ContactScales sc = Normal::scales(r, wt.cm);
+      // the wall limit: reduced radius R_w = r (sec. 9); from the table where r is the type's radius
+      ContactScales sc;
       TangentialParams tp;
-      if (CH) {
-        tp = tangential_params(sc, wt.cm, wt.xi_crit, wt.rolling_mod, wt.sliding_mod, wt.twisting_mod,
-                               wt.crit_sliding_mod, twist_conv);
-        if (!twist_inelastic) tp.phi_crit = INFINITY;
+      if (wt.r_cached == r) {
+        sc = wt.sc;
+        if (CH) tp = wt.tp;
+      } else {
+        sc = Normal::scales(r, wt.cm);
+        if (CH) {
+          tp = tangential_params(sc, wt.cm, wt.xi_crit, wt.rolling_mod, wt.sliding_mod, wt.twisting_mod,
+                                 wt.crit_sliding_mod, twist_conv);
+          if (!twist_inelastic) tp.phi_crit = INFINITY;
+        }
       }
       WallContactInput in;
       in.x = xi;
@@ -190,7 +196,7 @@ void FixWallDustKokkos<DeviceType>::launch()
 #if defined(DUSTAGG_KK_NORMAL) && defined(DUSTAGG_KK_DAMPING)
 namespace LAMMPS_NS {
 template void FixWallDustKokkos<LMPDeviceType>::launch_channels<DustAgg::DUSTAGG_KK_NORMAL, DustAgg::DUSTAGG_KK_DAMPING>();
-#ifdef LMP_KOKKOS_GPU
+#if defined(LMP_KOKKOS_GPU) && !defined(DUSTAGG_KK_NO_HOST_VARIANTS)
 template void FixWallDustKokkos<LMPHostType>::launch_channels<DustAgg::DUSTAGG_KK_NORMAL, DustAgg::DUSTAGG_KK_DAMPING>();
 #endif
 }    // namespace LAMMPS_NS

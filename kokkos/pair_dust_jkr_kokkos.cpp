@@ -75,6 +75,27 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::init_style()
   Kokkos::deep_copy(d_material, h_material);
   Kokkos::deep_copy(d_tangential, h_tangential);
 
+  // contact scales per type pair at the types' radii (where all atoms of a type share one), computed here with
+  // the functions the kernel would call
+  atomKK->sync(Host, RADIUS_MASK | TYPE_MASK);
+  const std::vector<double> rt = uniform_radius_per_type(lmp);
+  d_scales = Kokkos::View<DustKK::ScaleEntry *, DeviceType>("dust/jkr/kk:scales", n);
+  auto h_scales = Kokkos::create_mirror_view(d_scales);
+  const int ntp1 = atom->ntypes + 1;
+  for (int it = 0; it < ntp1; ++it)
+    for (int jt = 0; jt < ntp1; ++jt) {
+      DustKK::ScaleEntry &e = h_scales(it * ntp1 + jt);
+      e.ri = e.rj = -1.0;    // no atom has this radius: always computed
+      if (it == 0 || jt == 0 || rt[it] < 0.0 || rt[jt] < 0.0) continue;
+      e.ri = rt[it];
+      e.rj = rt[jt];
+      const double R = reduced_radius(e.ri, e.rj);
+      const ContactMaterial &cm = pair_material[it * ntp1 + jt];
+      e.sc = (normal_law == NORMAL_JKR) ? NormalJKR::scales(R, cm) : NormalDMT::scales(R, cm);
+      if (channels) e.tp = tangential(it, jt, e.sc);
+    }
+  Kokkos::deep_copy(d_scales, h_scales);
+
   // orientations from the device view of fix dust/orient/kk; a host fix dust/orient is copied every step
   fix_orientKK = dynamic_cast<FixDustOrientKokkos<DeviceType> *>(fix_orient);
   if (channels && !fix_orientKK && comm->me == 0)
@@ -130,7 +151,7 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::compute(int efla
 
 namespace LAMMPS_NS {
 template class PairDustJKRKokkos<LMPDeviceType>;
-#ifdef LMP_KOKKOS_GPU
+#if defined(LMP_KOKKOS_GPU) && !defined(DUSTAGG_KK_NO_HOST_VARIANTS)
 template class PairDustJKRKokkos<LMPHostType>;
 #endif
 }    // namespace LAMMPS_NS

@@ -33,6 +33,13 @@ namespace DustKK {
 template <int N> struct Acc {
   double v[N];
 };
+// contact scales of a type pair at the radii all atoms of the two types share (as PairDustJKR's ScaleCache):
+// the kernel uses them where the radii match, else it computes them
+struct ScaleEntry {
+  double ri, rj;
+  DustAgg::ContactScales sc;
+  DustAgg::TangentialParams tp;
+};
 }    // namespace DustKK
 
 template <class DeviceType> class FixNeighHistoryKokkos;
@@ -52,19 +59,21 @@ template <class DeviceType> class PairDustJKRKokkos : public PairDustJKR, public
   // device copies of the per-type-pair tables and the orientations
   Kokkos::View<DustAgg::ContactMaterial *, DeviceType> d_material;
   Kokkos::View<TangentialMix *, DeviceType> d_tangential;
+  Kokkos::View<DustKK::ScaleEntry *, DeviceType> d_scales;
   typename ArrayTypes<DeviceType>::t_float_2d d_quat;
   DAT::tdual_float_2d k_quat_copy;    // only when fix dust/orient is a host style
   Kokkos::View<double[DustAgg::Book::N], DeviceType> d_book;    // this rank's unflushed share of the book
   Kokkos::View<DustKK::Acc<DustAgg::Book::N>, DeviceType> d_acc;    // one launch's book
 
-  // per (normal, damping) law: the kernels over the channel bits (pair_dust_jkr_kokkos_impl.h)
+  // per (normal, damping) law: the kernels over the channel bits (pair_dust_jkr_kokkos_impl.h); public, as
+  // nvcc requires of functions that hold device lambdas
   template <class Normal, class Damping> void launch_channels();
+  template <class Normal, class Damping, int CH> void launch();
 
  private:
   FixNeighHistoryKokkos<DeviceType> *fix_historyKK;
   FixDustOrientKokkos<DeviceType> *fix_orientKK;
   int neighflag;
-  template <class Normal, class Damping, int CH> void launch();
 };
 
 }    // namespace LAMMPS_NS

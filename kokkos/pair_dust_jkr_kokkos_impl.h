@@ -42,6 +42,7 @@ template <class DeviceType, class Normal, class Damping, int CH, int NEIGHFLAG, 
   typename AT::t_float_2d d_firstvalue;
   Kokkos::View<ContactMaterial *, DeviceType> mat;
   Kokkos::View<PairDustJKR::TangentialMix *, DeviceType> tan;
+  Kokkos::View<ScaleEntry *, DeviceType> scales;
   typename AT::t_float_2d quat;
   int ntp1, nlocal;
   ContactLayout layout;
@@ -85,14 +86,23 @@ template <class DeviceType, class Normal, class Damping, int CH, int NEIGHFLAG, 
         continue;
       }
       const int jtype = type[j];
-      const ContactMaterial cm = mat(itype * ntp1 + jtype);
-      const ContactScales sc = Normal::scales(reduced_radius(ri, radius[j]), cm);
+      const int ij = itype * ntp1 + jtype;
+      const ContactMaterial cm = mat(ij);
+      const double rj = radius[j];
+      ContactScales sc;
       TangentialParams tp;
-      if (CH) {
-        const auto &m = tan(itype * ntp1 + jtype);
-        tp = tangential_params(sc, cm, m.xi_crit, m.rolling_mod, m.sliding_mod, m.twisting_mod, m.crit_sliding_mod,
-                               twist_conv);
-        if (!twist_inelastic) tp.phi_crit = INFINITY;
+      const ScaleEntry &tb = scales(ij);
+      if (tb.ri == ri && tb.rj == rj) {    // the radii of the types (monodisperse per type): from the table
+        sc = tb.sc;
+        if (CH) tp = tb.tp;
+      } else {
+        sc = Normal::scales(reduced_radius(ri, rj), cm);
+        if (CH) {
+          const auto &m = tan(ij);
+          tp = tangential_params(sc, cm, m.xi_crit, m.rolling_mod, m.sliding_mod, m.twisting_mod, m.crit_sliding_mod,
+                                 twist_conv);
+          if (!twist_inelastic) tp.phi_crit = INFINITY;
+        }
       }
       in.s = (tag[i] < tag[j]) ? 1.0 : -1.0;
       const int a = (in.s > 0.0) ? i : j, b = (in.s > 0.0) ? j : i;
@@ -186,6 +196,7 @@ void PairDustJKRKokkos<DeviceType>::launch()
     fu.d_firstvalue = fix_historyKK->k_firstvalue.template view<DeviceType>();
     fu.mat = d_material;
     fu.tan = d_tangential;
+    fu.scales = d_scales;
     fu.quat = d_quat;
     fu.ntp1 = atom->ntypes + 1;
     fu.nlocal = atom->nlocal;
@@ -203,8 +214,12 @@ void PairDustJKRKokkos<DeviceType>::launch()
       fill(fu);
       Kokkos::parallel_reduce(policy, fu, acc);
     };
+#ifdef LMP_KOKKOS_GPU
+    run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, 1>());    // with GPUs, half lists are HALFTHREAD
+#else
     if (neighflag == HALF) run(PairFunctor<DeviceType, Normal, Damping, CH, HALF, 1>());
     else run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, 1>());
+#endif
     double *book = fix_book->book;
     for (int k = 0; k < DustAgg::Book::N; ++k) book[k] += acc.v[k];
     for (int k = 0; k < 3; ++k) eng_tangential[k] += acc.v[DustAgg::Book::N + k];
@@ -218,8 +233,12 @@ void PairDustJKRKokkos<DeviceType>::launch()
       fill(fu);
       Kokkos::parallel_reduce(policy, fu, acc);
     };
+#ifdef LMP_KOKKOS_GPU
+    run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, 0>());    // with GPUs, half lists are HALFTHREAD
+#else
     if (neighflag == HALF) run(PairFunctor<DeviceType, Normal, Damping, CH, HALF, 0>());
     else run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, 0>());
+#endif
     auto book = d_book;
     Kokkos::parallel_for(
         Kokkos::RangePolicy<DeviceType>(0, DustAgg::Book::N), KOKKOS_LAMBDA(const int k) { book(k) += acc().v[k]; });
@@ -234,7 +253,7 @@ void PairDustJKRKokkos<DeviceType>::launch()
 #if defined(DUSTAGG_KK_NORMAL) && defined(DUSTAGG_KK_DAMPING)
 namespace LAMMPS_NS {
 template void PairDustJKRKokkos<LMPDeviceType>::launch_channels<DustAgg::DUSTAGG_KK_NORMAL, DustAgg::DUSTAGG_KK_DAMPING>();
-#ifdef LMP_KOKKOS_GPU
+#if defined(LMP_KOKKOS_GPU) && !defined(DUSTAGG_KK_NO_HOST_VARIANTS)
 template void PairDustJKRKokkos<LMPHostType>::launch_channels<DustAgg::DUSTAGG_KK_NORMAL, DustAgg::DUSTAGG_KK_DAMPING>();
 #endif
 }    // namespace LAMMPS_NS

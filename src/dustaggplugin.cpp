@@ -29,10 +29,14 @@ static Pair *pair_dust_jkr_kk_creator(LAMMPS *lmp)
 {
   return new PairDustJKRKokkos<LMPDeviceType>(lmp);
 }
+// the /kk/host variants (the kk styles on the host of a GPU build) can be left out to halve device compile times
+#if !defined(LMP_KOKKOS_GPU) || !defined(DUSTAGG_KK_NO_HOST_VARIANTS)
+#define DUSTAGG_KK_HOST 1
 static Pair *pair_dust_jkr_kk_host_creator(LAMMPS *lmp)
 {
   return new PairDustJKRKokkos<LMPHostType>(lmp);
 }
+#endif
 template <class T> static Fix *fix_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new T(lmp, argc, argv);
@@ -77,9 +81,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
     plugin.name = name;
     (*register_plugin)(&plugin, lmp);
   }
+#ifdef DUSTAGG_KK_HOST
   plugin.name = "dust/jkr/kk/host";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_dust_jkr_kk_host_creator;
   (*register_plugin)(&plugin, lmp);
+#endif
 #endif
 
   plugin.style = "fix";
@@ -106,12 +112,18 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   const KKFix kkfixes[] = {
       {"dust/orient/kk", (lammpsplugin_factory2 *) &fix_creator<FixDustOrientKokkos<LMPDeviceType>>},
       {"dust/orient/kk/device", (lammpsplugin_factory2 *) &fix_creator<FixDustOrientKokkos<LMPDeviceType>>},
+#ifdef DUSTAGG_KK_HOST
       {"dust/orient/kk/host", (lammpsplugin_factory2 *) &fix_creator<FixDustOrientKokkos<LMPHostType>>},
+#endif
       {"wall/dust/kk", (lammpsplugin_factory2 *) &fix_creator<FixWallDustKokkos<LMPDeviceType>>},
       {"wall/dust/kk/device", (lammpsplugin_factory2 *) &fix_creator<FixWallDustKokkos<LMPDeviceType>>},
+#ifdef DUSTAGG_KK_HOST
       {"wall/dust/kk/host", (lammpsplugin_factory2 *) &fix_creator<FixWallDustKokkos<LMPHostType>>},
+#endif
       {"NEIGH_HISTORY_DUST/KK/DEVICE", (lammpsplugin_factory2 *) &fix_creator<FixNeighHistoryDustKokkos<LMPDeviceType>>},
+#ifdef DUSTAGG_KK_HOST
       {"NEIGH_HISTORY_DUST/KK/HOST", (lammpsplugin_factory2 *) &fix_creator<FixNeighHistoryDustKokkos<LMPHostType>>},
+#endif
   };
   for (const auto &f : kkfixes) {
     plugin.name = f.name;

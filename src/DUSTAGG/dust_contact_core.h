@@ -16,6 +16,11 @@
 
 #include <cmath>
 
+// in Kokkos builds every translation unit sees the Kokkos function markers, whatever it includes first
+#if defined(LMP_KOKKOS) && !defined(KOKKOS_INLINE_FUNCTION)
+#include <Kokkos_Core.hpp>
+#endif
+
 #if defined(KOKKOS_INLINE_FUNCTION)
 #define DUST_INLINE KOKKOS_INLINE_FUNCTION
 #if defined(KOKKOS_FORCEINLINE_FUNCTION)

@@ -5,16 +5,19 @@
 #ifndef DUSTAGG_DUST_LAMMPS_H
 #define DUSTAGG_DUST_LAMMPS_H
 
+#include "atom.h"
 #include "comm.h"
 #include "dust_material.h"
 #include "error.h"
 #include "lammps.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace DustAgg {
 
@@ -62,6 +65,26 @@ template <class F> inline void dispatch_channel_bits(int bits, F &&f)
     case 6: f(std::integral_constant<int, 6>{}); break;
     default: f(std::integral_constant<int, 7>{}); break;
   }
+}
+
+// per atom type: the radius all its atoms share (all ranks), or -1 where radii differ or the type has no atoms.
+// The Kokkos kernels take contact scales from a per-type table where both radii match it (polydisperse types
+// fall back to computing them per contact).  Reads atom->radius on the host.
+inline std::vector<double> uniform_radius_per_type(LAMMPS_NS::LAMMPS *lmp)
+{
+  auto *atom = lmp->atom;
+  const int nt = atom->ntypes;
+  std::vector<double> lo(nt + 1, 1e300), hi(nt + 1, -1e300);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    lo[atom->type[i]] = std::min(lo[atom->type[i]], atom->radius[i]);
+    hi[atom->type[i]] = std::max(hi[atom->type[i]], atom->radius[i]);
+  }
+  MPI_Allreduce(MPI_IN_PLACE, lo.data(), nt + 1, MPI_DOUBLE, MPI_MIN, lmp->world);
+  MPI_Allreduce(MPI_IN_PLACE, hi.data(), nt + 1, MPI_DOUBLE, MPI_MAX, lmp->world);
+  std::vector<double> r(nt + 1, -1.0);
+  for (int t = 1; t <= nt; ++t)
+    if (lo[t] == hi[t]) r[t] = lo[t];
+  return r;
 }
 
 }    // namespace DustAgg
