@@ -11,6 +11,7 @@
 
 #include "atom_kokkos.h"
 #include "atom_masks.h"
+#include "dust_kokkos_rows.h"
 #include "dust_contact_core.h"
 #include "memory_kokkos.h"
 #include "output.h"
@@ -208,63 +209,24 @@ void FixDustOrientKokkos<DeviceType>::unpack_forward_comm_kokkos(int n, int firs
   k_quat.template modify<DeviceType>();
 }
 
-// atom d_sendlist(m) leaves: its quaternion goes to slot m of the buffer, the atom copied into its place
-// (d_copylist(m) >= 0) brings its own
 template <class DeviceType>
 int FixDustOrientKokkos<DeviceType>::pack_exchange_kokkos(const int &nsend, DAT::tdual_xfloat_2d &k_buf,
-                                                         DAT::tdual_int_1d k_sendlist, DAT::tdual_int_1d k_copylist,
-                                                         ExecutionSpace)
+    DAT::tdual_int_1d k_sendlist, DAT::tdual_int_1d k_copylist, ExecutionSpace)
 {
-  k_quat.template sync<DeviceType>();
-  k_buf.template sync<DeviceType>();
-  k_sendlist.template sync<DeviceType>();
-  k_copylist.template sync<DeviceType>();
-  auto q = k_quat.template view<DeviceType>();
-  auto send = k_sendlist.template view<DeviceType>();
-  auto copy = k_copylist.template view<DeviceType>();
-  typename AT::t_xfloat_1d_um buf(k_buf.template view<DeviceType>().data(), k_buf.extent(0) * k_buf.extent(1));
-  const int ns = nsend;
-  Kokkos::parallel_for(
-      Kokkos::RangePolicy<DeviceType>(0, ns), KOKKOS_LAMBDA(const int m) {
-        const int i = send(m);
-        for (int k = 0; k < 4; ++k) buf(4 * m + k) = q(i, k);
-        const int j = copy(m);
-        if (j > -1)
-          for (int k = 0; k < 4; ++k) q(i, k) = q(j, k);
-      });
-  k_quat.template modify<DeviceType>();
-  return 4 * nsend;
+  return DustKK::pack_exchange_rows<DeviceType>(k_quat, 4, nsend, k_buf, k_sendlist, k_copylist);
 }
 
-// received atom m went to local slot d_indices(m) (or was dropped, -1); the first nrecv1 atoms came from one
-// neighbor, whose fix data fills the first nextrarecv1 doubles, the rest from the other
 template <class DeviceType>
-void FixDustOrientKokkos<DeviceType>::unpack_exchange_kokkos(DAT::tdual_xfloat_2d &k_buf,
-                                                            DAT::tdual_int_1d &k_indices, int nrecv, int nrecv1,
-                                                            int nextrarecv1, ExecutionSpace)
+void FixDustOrientKokkos<DeviceType>::unpack_exchange_kokkos(DAT::tdual_xfloat_2d &k_buf, DAT::tdual_int_1d &k_indices,
+    int nrecv, int nrecv1, int nextrarecv1, ExecutionSpace)
 {
-  k_quat.template sync<DeviceType>();
-  auto q = k_quat.template view<DeviceType>();
-  auto index = k_indices.template view<DeviceType>();
-  typename AT::t_xfloat_1d_um buf(k_buf.template view<DeviceType>().data(), k_buf.extent(0) * k_buf.extent(1));
-  const int n1 = nrecv1, e1 = nextrarecv1;
-  Kokkos::parallel_for(
-      Kokkos::RangePolicy<DeviceType>(0, nrecv), KOKKOS_LAMBDA(const int m) {
-        const int i = index(m);
-        if (i < 0) return;
-        const int off = (m < n1) ? 4 * m : e1 + 4 * (m - n1);
-        for (int k = 0; k < 4; ++k) q(i, k) = buf(off + k);
-      });
-  k_quat.template modify<DeviceType>();
+  DustKK::unpack_exchange_rows<DeviceType>(k_quat, 4, k_buf, k_indices, nrecv, nrecv1, nextrarecv1);
 }
 
 template <class DeviceType>
 void FixDustOrientKokkos<DeviceType>::sort_kokkos(Kokkos::BinSort<KeyViewType, BinOp> &sorter)
 {
-  // AtomKokkos sorts on the device (LMPDeviceType)
-  k_quat.sync_device();
-  sorter.sort(LMPDeviceType(), k_quat.d_view);
-  k_quat.modify_device();
+  DustKK::sort_rows(k_quat, sorter);
 }
 
 namespace LAMMPS_NS {

@@ -6,6 +6,7 @@
 
 #include "atom_kokkos.h"
 #include "atom_masks.h"
+#include "dust_kokkos_rows.h"
 #include "comm.h"
 #include "error.h"
 #include "dust_lammps.h"
@@ -108,16 +109,8 @@ template <class DeviceType> void FixWallDustKokkos<DeviceType>::post_force(int)
     Kokkos::deep_copy(d_prev, h);
     prev_pending = false;
   }
-  const int normal = pair->normal(), damping = pair->damping();
-  if (normal == PairDustJKR::NORMAL_JKR) {
-    if (damping == PairDustJKR::DAMPING_NONE) launch_channels<NormalJKR, DampingNone>();
-    else if (damping == PairDustJKR::DAMPING_CONSTANT) launch_channels<NormalJKR, DampingConstant>();
-    else launch_channels<NormalJKR, DampingViscoelastic>();
-  } else {
-    if (damping == PairDustJKR::DAMPING_NONE) launch_channels<NormalDMT, DampingNone>();
-    else if (damping == PairDustJKR::DAMPING_CONSTANT) launch_channels<NormalDMT, DampingConstant>();
-    else launch_channels<NormalDMT, DampingViscoelastic>();
-  }
+  dispatch_laws(pair->normal(), pair->damping(),
+                [&](auto n, auto d) { this->template launch_channels<decltype(n), decltype(d)>(); });
   atomKK->modified(execution_space, datamask_modify);
   ++nlaunch;
 }
@@ -200,58 +193,24 @@ template <class DeviceType> void FixWallDustKokkos<DeviceType>::unpack_restart(i
   k_whist.modify_host();
 }
 
-// migration on the device: as fix dust/orient/kk, with nwall x hw doubles per atom
 template <class DeviceType>
 int FixWallDustKokkos<DeviceType>::pack_exchange_kokkos(const int &nsend, DAT::tdual_xfloat_2d &k_buf,
-                                                       DAT::tdual_int_1d k_sendlist, DAT::tdual_int_1d k_copylist,
-                                                       ExecutionSpace)
+    DAT::tdual_int_1d k_sendlist, DAT::tdual_int_1d k_copylist, ExecutionSpace)
 {
-  k_whist.template sync<DeviceType>();
-  k_buf.template sync<DeviceType>();
-  k_sendlist.template sync<DeviceType>();
-  k_copylist.template sync<DeviceType>();
-  auto h = k_whist.template view<DeviceType>();
-  auto send = k_sendlist.template view<DeviceType>();
-  auto copy = k_copylist.template view<DeviceType>();
-  typename AT::t_xfloat_1d_um buf(k_buf.template view<DeviceType>().data(), k_buf.extent(0) * k_buf.extent(1));
-  const int n = nwall * hw, ns = nsend;
-  Kokkos::parallel_for(
-      Kokkos::RangePolicy<DeviceType>(0, ns), KOKKOS_LAMBDA(const int m) {
-        const int i = send(m);
-        for (int k = 0; k < n; ++k) buf(n * m + k) = h(i, k);
-        const int j = copy(m);
-        if (j > -1)
-          for (int k = 0; k < n; ++k) h(i, k) = h(j, k);
-      });
-  k_whist.template modify<DeviceType>();
-  return n * nsend;
+  return DustKK::pack_exchange_rows<DeviceType>(k_whist, nwall * hw, nsend, k_buf, k_sendlist, k_copylist);
 }
 
 template <class DeviceType>
 void FixWallDustKokkos<DeviceType>::unpack_exchange_kokkos(DAT::tdual_xfloat_2d &k_buf, DAT::tdual_int_1d &k_indices,
-                                                          int nrecv, int nrecv1, int nextrarecv1, ExecutionSpace)
+    int nrecv, int nrecv1, int nextrarecv1, ExecutionSpace)
 {
-  k_whist.template sync<DeviceType>();
-  auto h = k_whist.template view<DeviceType>();
-  auto index = k_indices.template view<DeviceType>();
-  typename AT::t_xfloat_1d_um buf(k_buf.template view<DeviceType>().data(), k_buf.extent(0) * k_buf.extent(1));
-  const int n = nwall * hw, n1 = nrecv1, e1 = nextrarecv1;
-  Kokkos::parallel_for(
-      Kokkos::RangePolicy<DeviceType>(0, nrecv), KOKKOS_LAMBDA(const int m) {
-        const int i = index(m);
-        if (i < 0) return;
-        const int off = (m < n1) ? n * m : e1 + n * (m - n1);
-        for (int k = 0; k < n; ++k) h(i, k) = buf(off + k);
-      });
-  k_whist.template modify<DeviceType>();
+  DustKK::unpack_exchange_rows<DeviceType>(k_whist, nwall * hw, k_buf, k_indices, nrecv, nrecv1, nextrarecv1);
 }
 
 template <class DeviceType>
 void FixWallDustKokkos<DeviceType>::sort_kokkos(Kokkos::BinSort<KeyViewType, BinOp> &sorter)
 {
-  k_whist.sync_device();
-  sorter.sort(LMPDeviceType(), k_whist.d_view);
-  k_whist.modify_device();
+  DustKK::sort_rows(k_whist, sorter);
 }
 
 namespace LAMMPS_NS {

@@ -133,15 +133,8 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::compute(int efla
     d_quat = k_quat_copy.template view<DeviceType>();
   }
 
-  if (normal_law == NORMAL_JKR) {
-    if (damping_law == DAMPING_NONE) launch_channels<NormalJKR, DampingNone>();
-    else if (damping_law == DAMPING_CONSTANT) launch_channels<NormalJKR, DampingConstant>();
-    else launch_channels<NormalJKR, DampingViscoelastic>();
-  } else {
-    if (damping_law == DAMPING_NONE) launch_channels<NormalDMT, DampingNone>();
-    else if (damping_law == DAMPING_CONSTANT) launch_channels<NormalDMT, DampingConstant>();
-    else launch_channels<NormalDMT, DampingViscoelastic>();
-  }
+  dispatch_laws(normal_law, damping_law,
+                [&](auto n, auto d) { this->template launch_channels<decltype(n), decltype(d)>(); });
   // compute pair reads pvector on the steps that tally energies
   if (evflag) {
     flush_book(fix_book->book);

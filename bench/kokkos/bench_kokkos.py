@@ -28,21 +28,15 @@ ap.add_argument("--gpu-args", default="-k on g 1 -sf kk -pk kokkos neigh half ne
 ap.add_argument("--cpu-max", type=float, default=1e5)
 ap.add_argument("--work", type=float, default=3e8, help="atom-steps per GPU throughput run")
 ap.add_argument("--breakdown", default="dust", help="styles that also get a CUDA_LAUNCH_BLOCKING=1 run")
+ap.add_argument("--write-input", nargs=5, metavar=("SCENE", "N", "STYLE", "STEPS", "FILE"),
+                help="only write that input (e.g. for ncu) and exit")
 args = ap.parse_args()
 lmp, plugin = os.environ["LMP"], os.environ["PLUGIN"]
 mat = os.path.join(root, "potentials", "dustagg.materials")
 
-# ice monomers (Wada 2007, r = 0.1 um) as in the tests; dt = T_n / 100
-r, E, nu, gamma, rho = 1.0e-7, 7.0e9, 0.25, 0.1, 1000.0
-R = 0.5 * r
-Estar = E / (2.0 * (1.0 - nu * nu))
-a0 = (9.0 * math.pi * gamma * R * R / Estar) ** (1.0 / 3.0)
-delta0 = a0 * a0 / (3.0 * R)
-Fc = 3.0 * math.pi * gamma * R
-mass = 4.0 / 3.0 * math.pi * r ** 3 * rho
-k_n = 1.2 * Fc / delta0
-dt = 2.0 * math.pi * math.sqrt(0.5 * mass / k_n) / 100.0
-a = 2.0 * r - delta0
+# the ice monomers of the tests (ice.py)
+sys.path.insert(0, here)
+from ice import r, rho, delta0, k_n, v_stick, dt, a  # noqa: E402
 
 
 def input_text(scene, n, style, steps):
@@ -97,6 +91,12 @@ def parse(out):
     res["contacts"] = float(th[-1][2]) / 2.0 if th else float("nan")
     return res
 
+
+if args.write_input:
+    sc, n, st, steps, fn = args.write_input
+    with open(fn, "w") as f:
+        f.write(input_text(sc, float(n), st, int(steps)))
+    sys.exit(0)
 
 rows = []
 out_csv = os.path.join(args.out, "bench_kokkos.csv")

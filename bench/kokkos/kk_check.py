@@ -24,21 +24,9 @@ lmp, plugin = os.environ["LMP"], os.environ["PLUGIN"]
 kk_args = os.environ.get("KK_ARGS", "-k on g 1 -sf kk -pk kokkos neigh half newton off").split()
 mat = os.path.join(root, "potentials", "dustagg.materials")
 
-# ice monomers of the tests (Wada 2007, r = 0.1 um): JKR scales (physics reference sec. 2), T_n = 2 pi sqrt(mu/k_n)
-r, E, nu, gamma, rho = 1.0e-7, 7.0e9, 0.25, 0.1, 1000.0
-R = 0.5 * r
-Estar = E / (2.0 * (1.0 - nu * nu))
-a0 = (9.0 * math.pi * gamma * R * R / Estar) ** (1.0 / 3.0)
-delta0 = a0 * a0 / (3.0 * R)
-Fc = 3.0 * math.pi * gamma * R
-delta_c = a0 * a0 / (2.0 * 6.0 ** (1.0 / 3.0) * R)
-mass = 4.0 / 3.0 * math.pi * r ** 3 * rho
-mu = 0.5 * mass
-k_n = 1.2 * Fc / delta0
-period = 2.0 * math.pi * math.sqrt(mu / k_n)
-v_stick = math.sqrt(2.0 * 0.935503 * Fc * delta_c / mu)
-dt = period / 100.0
-a = 2.0 * r - delta0     # equilibrium spacing
+# the ice monomers of the tests (ice.py)
+sys.path.insert(0, here)
+from ice import r, rho, delta0, k_n, v_stick, dt, a  # noqa: E402
 
 
 def header(box, boundary="f f f"):

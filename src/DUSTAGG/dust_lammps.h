@@ -7,6 +7,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "dust_contact_core.h"
 #include "dust_material.h"
 #include "error.h"
 #include "lammps.h"
@@ -49,6 +50,19 @@ inline std::map<std::string, Material> read_material_file(LAMMPS_NS::LAMMPS *lmp
   const std::string bad = parse_material_file(text, file, mats);
   if (!bad.empty()) lmp->error->all(FLERR, "{}: {}", who, bad);
   return mats;
+}
+
+/* Call f(Normal{}, Damping{}) for the normal law (0 JKR, 1 DMT) and damping law (0 none, 1 constant,
+   2 viscoelastic) of pair dust/jkr, chosen once per call: the kernels are templates over both laws. */
+template <class F> inline void dispatch_laws(int normal, int damping, F &&f)
+{
+  auto by_damping = [&](auto n) {
+    if (damping == 0) f(n, DampingNone{});
+    else if (damping == 1) f(n, DampingConstant{});
+    else f(n, DampingViscoelastic{});
+  };
+  if (normal == 0) by_damping(NormalJKR{});
+  else by_damping(NormalDMT{});
 }
 
 /* Call f(std::integral_constant<int, CH>) for the channel bits CH (0..7) chosen once per call: the kernels of

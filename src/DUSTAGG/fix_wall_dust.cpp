@@ -293,16 +293,8 @@ void FixWallDust::setup(int vflag)
 void FixWallDust::post_force(int)
 {
   if (!update->setupflag) update_walls();
-  const int normal = pair->normal(), damping = pair->damping();
-  if (normal == PairDustJKR::NORMAL_JKR) {
-    if (damping == PairDustJKR::DAMPING_NONE) dispatch<NormalJKR, DampingNone>();
-    else if (damping == PairDustJKR::DAMPING_CONSTANT) dispatch<NormalJKR, DampingConstant>();
-    else dispatch<NormalJKR, DampingViscoelastic>();
-  } else {
-    if (damping == PairDustJKR::DAMPING_NONE) dispatch<NormalDMT, DampingNone>();
-    else if (damping == PairDustJKR::DAMPING_CONSTANT) dispatch<NormalDMT, DampingConstant>();
-    else dispatch<NormalDMT, DampingViscoelastic>();
-  }
+  dispatch_laws(pair->normal(), pair->damping(),
+                [&](auto n, auto d) { this->dispatch<decltype(n), decltype(d)>(); });
   // global force on each wall and contact counts
   MPI_Allreduce(MPI_IN_PLACE, forces_all.data(), 4 * nwall, MPI_DOUBLE, MPI_SUM, world);
   for (int k = 0; k < nwall; ++k) {

@@ -371,15 +371,8 @@ void PairDustJKR::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   if (eflag_either) eng_tangential[0] = eng_tangential[1] = eng_tangential[2] = 0.0;
   // the specialised kernel is chosen here, outside all loops, from the pair_style keywords
-  if (normal_law == NORMAL_JKR) {
-    if (damping_law == DAMPING_NONE) dispatch_channels<NormalJKR, DampingNone>();
-    else if (damping_law == DAMPING_CONSTANT) dispatch_channels<NormalJKR, DampingConstant>();
-    else dispatch_channels<NormalJKR, DampingViscoelastic>();
-  } else {
-    if (damping_law == DAMPING_NONE) dispatch_channels<NormalDMT, DampingNone>();
-    else if (damping_law == DAMPING_CONSTANT) dispatch_channels<NormalDMT, DampingConstant>();
-    else dispatch_channels<NormalDMT, DampingViscoelastic>();
-  }
+  dispatch_laws(normal_law, damping_law,
+                [&](auto n, auto d) { this->dispatch_channels<decltype(n), decltype(d)>(); });
   for (int k = 0; k < NBOOK; ++k) pvector[k] = fix_book->book[k];
 }
 
