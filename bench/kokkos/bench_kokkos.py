@@ -27,7 +27,9 @@ ap.add_argument("--styles", default="dust,dust_normal,hooke,cpu")
 ap.add_argument("--gpu-args", default="-k on g 1 -sf kk -pk kokkos neigh half newton off")
 ap.add_argument("--cpu-max", type=float, default=1e5)
 ap.add_argument("--work", type=float, default=3e8, help="atom-steps per GPU throughput run")
-ap.add_argument("--breakdown", default="dust", help="styles that also get a CUDA_LAUNCH_BLOCKING=1 run")
+ap.add_argument("--breakdown", default="dust,dust_normal,hooke", help="styles that also get a CUDA_LAUNCH_BLOCKING=1 run")
+ap.add_argument("--tag", default="", help="CSV name bench_kokkos<tag>.csv")
+ap.add_argument("--throughput", default="dust,dust_normal,hooke,cpu", help="styles that get a throughput run")
 ap.add_argument("--write-input", nargs=5, metavar=("SCENE", "N", "STYLE", "STEPS", "FILE"),
                 help="only write that input (e.g. for ncu) and exit")
 args = ap.parse_args()
@@ -86,9 +88,11 @@ def parse(out):
             res[sec.lower() + "_s"] = float(lines[-1].split("|")[2])
         except (IndexError, ValueError):
             res[sec.lower() + "_s"] = float("nan")
-    # thermo line of the last step: step atoms c_nc (sum of coordination = 2 x contacts)
+    # thermo line of step 0 ('run 0'): step atoms c_nc (sum of coordination = 2 x contacts).  Step 0, because
+    # compute coord/atom/kk is unreliable later with Kokkos device communication (it gave 0 after some runs and
+    # differs by ~2 % with 'comm device' even for stock styles on the CPU); the scenes keep their contacts.
     th = re.findall(r"^\s*(\d+)\s+(\d+)\s+([0-9.eE+-]+)\s*$", out, re.M)
-    res["contacts"] = float(th[-1][2]) / 2.0 if th else float("nan")
+    res["contacts"] = float(th[0][2]) / 2.0 if th else float("nan")
     return res
 
 
@@ -99,7 +103,7 @@ if args.write_input:
     sys.exit(0)
 
 rows = []
-out_csv = os.path.join(args.out, "bench_kokkos.csv")
+out_csv = os.path.join(args.out, f"bench_kokkos{args.tag}.csv")
 os.makedirs(args.out, exist_ok=True)
 fields = ["scene", "style", "mode", "n_target", "natoms", "contacts", "steps", "loop_s", "pair_s", "neigh_s",
           "comm_s", "modify_s", "output_s", "other_s", "monomer_steps_per_s", "contact_updates_per_s",
@@ -118,7 +122,8 @@ for scene in args.scenes.split(","):
         for style in args.styles.split(","):
             if style == "cpu" and n > args.cpu_max:
                 continue
-            modes = ["throughput"] + (["breakdown"] if style in args.breakdown.split(",") else [])
+            modes = (["throughput"] if style in args.throughput.split(",") else []) + \
+                (["breakdown"] if style in args.breakdown.split(",") and style != "cpu" else [])
             for mode in modes:
                 if style == "cpu":
                     steps = max(10, int(2e6 / n))

@@ -18,7 +18,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(os.path.dirname(here))
 ap = argparse.ArgumentParser()
 ap.add_argument("--out", default=os.environ.get("OUT", "."))
-ap.add_argument("--scenes", default="two,roll,clusters,wall")
+ap.add_argument("--scenes", default="two,roll,clusters,wall,periodic")
 args = ap.parse_args()
 lmp, plugin = os.environ["LMP"], os.environ["PLUGIN"]
 kk_args = os.environ.get("KK_ARGS", "-k on g 1 -sf kk -pk kokkos neigh half newton off").split()
@@ -26,7 +26,7 @@ mat = os.path.join(root, "potentials", "dustagg.materials")
 
 # the ice monomers of the tests (ice.py)
 sys.path.insert(0, here)
-from ice import r, rho, delta0, k_n, v_stick, dt, a  # noqa: E402
+from ice import r, rho, delta0, k_n, v_stick, dt, a, Fc  # noqa: E402
 
 
 def header(box, boundary="f f f"):
@@ -101,6 +101,24 @@ set group g1 omega 0 0 3e6
 set group all omega 2e6 0 1e6
 """
         return s, 1000
+    if name == "periodic":
+        # two 4^3 clusters drifting through a periodic box (half its length per run): ghosts by periodic images,
+        # quaternions of ghosts by the (device) forward communication, re-neighboring, exchange, sorting
+        n = 4
+        L = (n + 2) * a
+        h = 0.5 * (n - 1) * a
+        s = header(f"{-2.2*L!r} {2.2*L!r} {-0.8*L!r} {0.8*L!r} {-0.8*L!r} {0.8*L!r}", "p p p")
+        s += block(n, -2 * h - 0.6 * a, -h + 0.21 * a, -h) + block(n, 0.6 * a, -h - 0.21 * a, -h + 0.13 * a)
+        v = 2.0 * v_stick
+        drift = 0.5 * 4.4 * L / (3200 * dt)
+        s += common() + f"""group g1 id 1:{n**3}
+group g2 id {n**3+1}:{2*n**3}
+velocity g1 set {v+drift!r} {0.3*v!r} 0 units box
+velocity g2 set {-v+drift!r} 0 {0.2*v!r} units box
+set group g1 omega 0 0 3e6
+atom_modify sort 100 0.0
+"""
+        return s, 3000
     raise SystemExit("unknown scene " + name)
 
 
@@ -153,6 +171,9 @@ run {after} post no
 
 cols = {"x": slice(1, 4), "v": slice(4, 7), "omega": slice(7, 10), "f": slice(10, 13), "torque": slice(13, 16),
         "quat": slice(16, 20)}
+# differences relative to max |quantity| over the atoms, but at least a physical scale of the contact (in the
+# rolling scene the net force is ~1e-12 F_c, and its round-off is no measure): F_c, F_c r, v_s
+floor = {"x": 0.0, "v": v_stick, "omega": 0.0, "f": Fc, "torque": Fc * r, "quat": 0.0}
 rows, ok = [], True
 for name in args.scenes.split(","):
     with tempfile.TemporaryDirectory() as tmp:
@@ -163,7 +184,7 @@ for name in args.scenes.split(","):
     for q, s in cols.items():
         w = 0.0
         for A, B in zip(sc, sk):
-            scale = np.abs(A[:, s]).max()
+            scale = max(np.abs(A[:, s]).max(), floor[q])
             if scale > 0:
                 w = max(w, np.abs(A[:, s] - B[:, s]).max() / scale)
         row["max_rel_" + q] = w

@@ -44,12 +44,13 @@ for c, scene in enumerate(scenes):
     for st, (label, col) in styles.items():
         pts = sorted((r["natoms"], r["pair_ns_per_contact"]) for r in rows
                      if r["scene"] == scene and r["style"] == st and
-                     (r["mode"] == "breakdown" or st in ("cpu", "hooke", "dust_normal")))
+                     # GPU Pair time only from CUDA_LAUNCH_BLOCKING=1 runs (else it is the launch time)
+                     (r["mode"] == "breakdown" or st == "cpu"))
         if pts:
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", color=col, label=label)
     ax.set_xlabel("monomers N")
     ax.set_ylabel("Pair time per contact [ns]")
-    ax.set_title(f"{scene}: Pair cost per contact")
+    ax.set_title(f"{scene}: Pair time per contact (GPU: CUDA_LAUNCH_BLOCKING=1)")
     ax.legend(fontsize=7)
     ax = axes[2][c]
     br = sorted((r for r in rows if r["scene"] == scene and r["style"] == "dust" and r["mode"] == "breakdown"),
@@ -65,7 +66,7 @@ for c, scene in enumerate(scenes):
         ax.set_xticks(list(x))
         ax.set_xticklabels([f"{r['natoms']:.0e}" for r in br], rotation=45, fontsize=7)
         ax.set_ylabel("fraction of loop time")
-        ax.set_title(f"{scene}: dust/jkr/kk timing breakdown (CUDA_LAUNCH_BLOCKING=1)")
+        ax.set_title(f"{scene}: dust/jkr/kk breakdown (blocking launches)")
         ax.legend(fontsize=7)
 fig.tight_layout()
 fig.savefig(out, dpi=110)
