@@ -81,8 +81,8 @@ template <class DeviceType> void FixWallDustKokkos<DeviceType>::init()
       wt.sc = (pair->normal() == PairDustJKR::NORMAL_JKR) ? NormalJKR::scales(rt[t], wt.cm) : NormalDMT::scales(rt[t], wt.cm);
       if (pair->channel_bits()) {
         wt.tp = tangential_params(wt.sc, wt.cm, wt.xi_crit, wt.rolling_mod, wt.sliding_mod, wt.twisting_mod,
-                                  wt.crit_sliding_mod, twist_stiffness);
-        if (pair->channel_mode(PairDustJKR::CH_TWIST) != PairDustJKR::CHANNEL_INELASTIC) wt.tp.phi_crit = INFINITY;
+                                  wt.crit_sliding_mod, twist_stiffness,
+                                  pair->channel_mode(PairDustJKR::CH_TWIST) == PairDustJKR::CHANNEL_INELASTIC);
       }
     }
   d_wall_type = Kokkos::View<WallType *, DeviceType>("wall/dust/kk:wall_type", wall_type.size());

@@ -75,8 +75,7 @@ template <class DeviceType, class Normal, class Damping, int CH> struct WallFunc
         sc = Normal::scales(r, wt.cm);
         if (CH) {
           tp = tangential_params(sc, wt.cm, wt.xi_crit, wt.rolling_mod, wt.sliding_mod, wt.twisting_mod,
-                                 wt.crit_sliding_mod, twist_conv);
-          if (!twist_inelastic) tp.phi_crit = INFINITY;
+                                 wt.crit_sliding_mod, twist_conv, twist_inelastic);
         }
       }
       WallContactInput in;

@@ -100,8 +100,7 @@ template <class DeviceType, class Normal, class Damping, int CH, int NEIGHFLAG, 
         if (CH) {
           const auto &m = tan(ij);
           tp = tangential_params(sc, cm, m.xi_crit, m.rolling_mod, m.sliding_mod, m.twisting_mod, m.crit_sliding_mod,
-                                 twist_conv);
-          if (!twist_inelastic) tp.phi_crit = INFINITY;
+                                 twist_conv, twist_inelastic);
         }
       }
       in.s = (tag[i] < tag[j]) ? 1.0 : -1.0;

@@ -334,7 +334,8 @@ enum TwistStiffness { TWIST_SERIES = 0, TWIST_MINDLIN = 1 };
    elastic. */
 DUST_INLINE TangentialParams tangential_params(const ContactScales &sc, const ContactMaterial &m, double xi_crit,
                                                double rolling_mod, double sliding_mod, double twisting_mod,
-                                               double crit_sliding_mod, int twist_stiffness)
+                                               double crit_sliding_mod, int twist_stiffness,
+                                               bool twist_inelastic = true)
 {
   TangentialParams p;
   p.k_r = rolling_mod * 12.0 * JkrConst::pi * m.gamma;    // 4 F_c/R with F_c = 3 pi gamma R (Seizinger 2012 eq. 17)
@@ -343,7 +344,8 @@ DUST_INLINE TangentialParams tangential_params(const ContactScales &sc, const Co
   p.zeta_crit = crit_sliding_mod * (2.0 - m.nu_mean) * sc.a0 / (16.0 * JkrConst::pi);
   const double Gt = (twist_stiffness == TWIST_MINDLIN) ? m.Gstar : m.Gseries;
   p.k_t = twisting_mod * 16.0 / 3.0 * Gt * sc.a0 * sc.a0 * sc.a0;
-  p.phi_crit = 1.0 / (16.0 * JkrConst::pi);
+  // elastic twisting (twisting elastic) has no limit; rolling and sliding get theirs as xi_crit, crit_sliding_mod
+  p.phi_crit = twist_inelastic ? 1.0 / (16.0 * JkrConst::pi) : INFINITY;
   return p;
 }
 

@@ -350,8 +350,8 @@ template <class Normal, class Damping, int CH> void FixWallDust::eval()
         wt.sc = Normal::scales(r, wt.cm);
         if (CH) {
           wt.tp = tangential_params(wt.sc, wt.cm, wt.xi_crit, wt.rolling_mod, wt.sliding_mod, wt.twisting_mod,
-                                    wt.crit_sliding_mod, twist_stiffness);
-          if (pair->channel_mode(TWIST) != PairDustJKR::CHANNEL_INELASTIC) wt.tp.phi_crit = INFINITY;
+                                    wt.crit_sliding_mod, twist_stiffness,
+                                    pair->channel_mode(TWIST) == PairDustJKR::CHANNEL_INELASTIC);
         }
       }
       WallContactInput in;

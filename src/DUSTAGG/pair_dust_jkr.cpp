@@ -398,8 +398,8 @@ TangentialParams PairDustJKR::tangential(int itype, int jtype, const ContactScal
 {
   const TangentialMix &m = pair_tangential[itype * ntypes_plus1 + jtype];
   TangentialParams tp = tangential_params(sc, cmat(itype, jtype), m.xi_crit, m.rolling_mod, m.sliding_mod,
-                                          m.twisting_mod, m.crit_sliding_mod, twist_stiffness);
-  if (twisting_mode != CHANNEL_INELASTIC) tp.phi_crit = INFINITY;
+                                          m.twisting_mod, m.crit_sliding_mod, twist_stiffness,
+                                          twisting_mode == CHANNEL_INELASTIC);
   return tp;
 }
 
