@@ -3,8 +3,10 @@
 
    Per step nothing crosses between host and device: post_integrate rotates the owned quaternions on the device,
    pre_force (base class) calls comm->forward_comm(this), which CommKokkos runs on the device because
-   forward_comm_device is set, exchange and sort use the *_kokkos entry points.  The host copy is synchronized in
-   end_of_step on output steps only, and on demand (sync_host) for restart files and host styles.
+   forward_comm_device is set, exchange and sort use the *_kokkos entry points.  The host copy is synchronized
+   after the rotation on output steps only, and on demand (sync_host) for restart files and host styles.  The fix
+   has no end_of_step, so that VerletKokkos keeps fusing fix nve/sphere/kk's final and next initial integration
+   into one kernel (it does not with any end_of_step fix).
 ------------------------------------------------------------------------- */
 
 #include "fix_dust_orient_kokkos.h"
@@ -61,11 +63,6 @@ template <class DeviceType> FixDustOrientKokkos<DeviceType>::~FixDustOrientKokko
   quat = nullptr;    // the base destructor frees nothing then
 }
 
-template <class DeviceType> int FixDustOrientKokkos<DeviceType>::setmask()
-{
-  return FixDustOrient::setmask() | END_OF_STEP;
-}
-
 template <class DeviceType> typename ArrayTypes<DeviceType>::t_float_2d FixDustOrientKokkos<DeviceType>::device_quat()
 {
   k_quat.template sync<DeviceType>();
@@ -91,11 +88,7 @@ template <class DeviceType> void FixDustOrientKokkos<DeviceType>::post_integrate
         for (int k = 0; k < 4; ++k) q(i, k) = qi[k];
       });
   k_quat.template modify<DeviceType>();
-}
-
-// host copy for dumps and thermo output of f_ID (read after end_of_step on output steps)
-template <class DeviceType> void FixDustOrientKokkos<DeviceType>::end_of_step()
-{
+  // host copy for dumps and thermo output of f_ID: the quaternions change only here within a step
   if (update->ntimestep == output->next) sync_host();
 }
 
@@ -114,9 +107,9 @@ template <class DeviceType> void *FixDustOrientKokkos<DeviceType>::extract(const
 
 template <class DeviceType> void FixDustOrientKokkos<DeviceType>::grow_arrays(int nmax)
 {
-  k_quat.sync_host();    // reallocate from the current host data
+  // DualView::resize keeps the side modified last (the device where both are current) and gives the other a fresh
+  // zeroed copy that its flags mark stale: no modify afterwards, which would send zeros over the data
   memoryKK->grow_kokkos(k_quat, quat, nmax, 4, "dust/orient/kk:quat");
-  k_quat.modify_host();
   array_atom = quat;
 }
 
@@ -184,6 +177,7 @@ template <class DeviceType>
 int FixDustOrientKokkos<DeviceType>::pack_forward_comm_kokkos(int n, DAT::tdual_int_1d k_sendlist,
                                                              DAT::tdual_xfloat_1d &k_buf, int, int *)
 {
+  if (n == 0) return 0;    // (no launch for the empty swaps of a non-periodic single-rank run)
   k_quat.template sync<DeviceType>();
   auto q = k_quat.template view<DeviceType>();
   auto list = k_sendlist.template view<DeviceType>();
@@ -199,6 +193,7 @@ int FixDustOrientKokkos<DeviceType>::pack_forward_comm_kokkos(int n, DAT::tdual_
 template <class DeviceType>
 void FixDustOrientKokkos<DeviceType>::unpack_forward_comm_kokkos(int n, int first, DAT::tdual_xfloat_1d &k_buf)
 {
+  if (n == 0) return;
   k_quat.template sync<DeviceType>();
   auto q = k_quat.template view<DeviceType>();
   auto buf = k_buf.template view<DeviceType>();

@@ -30,9 +30,7 @@ template <class DeviceType> class FixDustOrientKokkos : public FixDustOrient, pu
   FixDustOrientKokkos(class LAMMPS *, int, char **);
   ~FixDustOrientKokkos() override;
   void post_constructor() override;
-  int setmask() override;
   void post_integrate() override;
-  void end_of_step() override;
   void sync_host() override;
   void *extract(const char *, int &) override;
 

@@ -147,9 +147,8 @@ template <class DeviceType> void FixWallDustKokkos<DeviceType>::flush_book(doubl
 
 template <class DeviceType> void FixWallDustKokkos<DeviceType>::grow_arrays(int nmax)
 {
-  k_whist.sync_host();
+  // as fix dust/orient/kk: resize keeps the side modified last, the flags mark the other stale
   memoryKK->grow_kokkos(k_whist, whist, nmax, nwall * hw, "wall/dust/kk:history");
-  k_whist.modify_host();
 }
 
 template <class DeviceType> void FixWallDustKokkos<DeviceType>::copy_arrays(int i, int j, int delflag)

@@ -5,6 +5,13 @@
 // Runs only when the plugin was built with DUSTAGG_KOKKOS against a LAMMPS with KOKKOS; otherwise skipped.
 #include "lammps_helpers.h"
 
+#ifdef DUSTAGG_KOKKOS
+#include "atom_vec.h"
+#include "fix_dust_orient_kokkos.h"
+#include "fix_wall_dust_kokkos.h"
+#include "modify.h"
+#endif
+
 #include <algorithm>
 #include <functional>
 
@@ -265,6 +272,55 @@ KOKKOS_TEST(Wall)
   const Trace kk = run_trace(sp, KK);
   compare("cluster on a wall", cpu, kk, 1e-8);
   EXPECT_GT(cpu.extra[2], 0.0);    // contacts with the wall at the end
+#endif
+}
+
+// growing the per-atom arrays (more atoms or ghosts: atom->avec->grow calls the fixes' grow_arrays) keeps the rows
+// where the modified flags say they are.  After steps the device copy is the current one; grow_arrays must not mark
+// the host copy newer (on a GPU it is a fresh, zeroed mirror after DualView::resize, and the next device sync
+// would overwrite the quaternions and wall history with zeros).  Where host and device share one memory space
+// (OpenMP, Serial) a DualView has one copy and no flags, so the test needs a GPU build; on the GPU device
+// bench/kokkos/kk_check.py's periodic scene (re-neighboring adds ghosts) shows the same as NaN energies.
+KOKKOS_TEST(GrowKeepsDeviceRows)
+{
+#ifdef DUSTAGG_KOKKOS
+  using DV = DAT::tdual_float_2d;
+  if (std::is_same_v<DV::t_host::memory_space, DV::t_dev::memory_space>)
+    GTEST_SKIP() << "skipped: host and device share memory in this Kokkos build (needs a GPU build)";
+  Lmp L(MPI_COMM_WORLD, false, KK);
+  L.cmds(wall_scene());
+  L.cmd("run 50 post no");
+  auto *q = L.lmp->modify->get_fix_by_id("q");
+  auto *w = L.lmp->modify->get_fix_by_id("w");
+  ASSERT_TRUE(q && q->kokkosable && w && w->kokkosable);
+  auto &kq = static_cast<LAMMPS_NS::FixDustOrientKokkos<LMPDeviceType> *>(q)->k_quat;
+  auto &kw = static_cast<LAMMPS_NS::FixWallDustKokkos<LMPDeviceType> *>(w)->k_whist;
+  ASSERT_FALSE(kq.need_sync_device());
+  ASSERT_FALSE(kw.need_sync_device());
+  const int nlocal = L.lmp->atom->nlocal, nmax = L.lmp->atom->nmax;
+  auto before_q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), kq.d_view);
+  auto before_w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), kw.d_view);
+  double wall_rows = 0.0;
+  for (int i = 0; i < nlocal; ++i)
+    for (int k = 0; k < (int) before_w.extent(1); ++k) wall_rows += std::fabs(before_w(i, k));
+  EXPECT_GT(wall_rows, 0.0);    // the cluster touches the wall: there is history to lose
+  L.lmp->atom->avec->grow(0);
+  ASSERT_GT(L.lmp->atom->nmax, nmax);
+  EXPECT_FALSE(kq.need_sync_device()) << "fix dust/orient/kk: grow_arrays marked the host copy newer";
+  EXPECT_FALSE(kw.need_sync_device()) << "fix wall/dust/kk: grow_arrays marked the host copy newer";
+  kq.sync_device();
+  kw.sync_device();
+  auto after_q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), kq.d_view);
+  auto after_w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), kw.d_view);
+  for (int i = 0; i < nlocal; ++i) {
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(after_q(i, k), before_q(i, k)) << "atom " << i;
+    for (int k = 0; k < (int) before_w.extent(1); ++k) EXPECT_EQ(after_w(i, k), before_w(i, k)) << "atom " << i;
+  }
+  // and the host copy, read through the flags, holds the same rows
+  kq.sync_host();
+  for (int i = 0; i < nlocal; ++i)
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(kq.h_view(i, k), before_q(i, k)) << "atom " << i;
+  L.cmd("run 20 post no");    // and the run goes on
 #endif
 }
 

@@ -8,11 +8,15 @@ gran/hooke/history/kk on the same particle set, and against the CPU dust/jkr (is
           colliding head-on at 2 m/s
 
 Styles: dust (all channels inelastic), dust_normal (rolling, sliding, twisting no), hooke (gran/hooke/history/kk,
-the only stock granular Kokkos style), cpu (dust/jkr, the CPU style on one core, N <= --cpu-max).
-Every run reports the loop time (throughput runs) and, with CUDA_LAUNCH_BLOCKING=1 (breakdown runs, so that GPU
-time is booked where it is spent), the LAMMPS timing breakdown Pair / Neigh / Comm / Modify / Output / Other.
+the only stock granular Kokkos style), cpu (dust/jkr, the CPU style on one core, N <= --cpu-max), cpuK (the CPU
+style on K MPI ranks, e.g. cpu16: $MPIRUN K $LMP_CPU with $PLUGIN_CPU, an MPI build of LAMMPS and the plugin).
+Every input runs S1 and then S2 steps; the throughput is the per-step cost of a long run, (t2 - t1) / (S2 - S1),
+which leaves out the one output step per run (see parse()).  Breakdown runs (CUDA_LAUNCH_BLOCKING=1, so that GPU
+time is booked where it is spent) give the LAMMPS timing breakdown Pair / Neigh / Comm / Modify / Output / Other
+per step the same way.
 
   LMP=lmp PLUGIN=dustaggplugin.so python3 bench/kokkos/bench_kokkos.py --out DIR [--sizes 1e4,1e5] [--gpu-args ...]
+      [LMP_CPU=lmp_mpi PLUGIN_CPU=dustaggplugin_mpi.so MPIRUN="mpirun -np" ... --styles ...,cpu16]
 
 Writes bench_kokkos.csv; plot_kokkos.py makes the PNG from it."""
 import argparse, csv, math, os, re, subprocess, sys, tempfile, time
@@ -26,7 +30,8 @@ ap.add_argument("--scenes", default="dense,porous")
 ap.add_argument("--styles", default="dust,dust_normal,hooke,cpu")
 ap.add_argument("--gpu-args", default="-k on g 1 -sf kk -pk kokkos neigh half newton off")
 ap.add_argument("--cpu-max", type=float, default=1e5)
-ap.add_argument("--work", type=float, default=3e8, help="atom-steps per GPU throughput run")
+ap.add_argument("--cpu-mpi-max", type=float, default=1e6, help="largest N of the cpuK styles")
+ap.add_argument("--work", type=float, default=1e9, help="atom-steps per GPU throughput run")
 ap.add_argument("--breakdown", default="dust,dust_normal,hooke", help="styles that also get a CUDA_LAUNCH_BLOCKING=1 run")
 ap.add_argument("--tag", default="", help="CSV name bench_kokkos<tag>.csv")
 ap.add_argument("--throughput", default="dust,dust_normal,hooke,cpu", help="styles that get a throughput run")
@@ -34,6 +39,8 @@ ap.add_argument("--write-input", nargs=5, metavar=("SCENE", "N", "STYLE", "STEPS
                 help="only write that input (e.g. for ncu) and exit")
 args = ap.parse_args()
 lmp, plugin = os.environ["LMP"], os.environ["PLUGIN"]
+lmp_cpu, plugin_cpu = os.environ.get("LMP_CPU", lmp), os.environ.get("PLUGIN_CPU", plugin)
+mpirun = os.environ.get("MPIRUN", "mpirun --allow-run-as-root --oversubscribe -np").split()
 mat = os.path.join(root, "potentials", "dustagg.materials")
 
 # the ice monomers of the tests (ice.py)
@@ -41,9 +48,13 @@ sys.path.insert(0, here)
 from ice import r, rho, delta0, k_n, v_stick, dt, a  # noqa: E402
 
 
+def is_cpu(style):
+    return style.startswith("cpu")
+
+
 def input_text(scene, n, style, steps):
-    s = [f"plugin load {plugin}", "units si", "atom_style sphere", "atom_modify map array", "newton off",
-         "comm_modify vel yes"]
+    s = [f"plugin load {plugin_cpu if is_cpu(style) and style[3:] else plugin}", "units si", "atom_style sphere",
+         "atom_modify map array", "newton off", "comm_modify vel yes"]
     if scene == "dense":
         m = max(2, round(n ** (1.0 / 3.0)))
         s += ["boundary p p p", f"lattice sc {a!r}", f"region box block 0 {m} 0 {m} 0 {m}", "create_box 1 box",
@@ -63,31 +74,43 @@ def input_text(scene, n, style, steps):
         s += ["velocity all create 300 4928 loop geom"]
     else:
         s += ["velocity g1 set 1.0 0 0 units box", "velocity g2 set -1.0 0 0 units box"]
-    if style in ("dust", "dust_normal", "cpu"):
+    if style in ("dust", "dust_normal") or is_cpu(style):
         opts = "" if style != "dust_normal" else " rolling no sliding no twisting no"
         s += [f"pair_style dust/jkr{opts}", f"pair_coeff * * {mat} ice_wada2007"]
     else:
         # linear spring of the JKR stiffness, tangential 2/7 of it, no damping, friction 0.5
         s += [f"pair_style gran/hooke/history {k_n!r} {2.0/7.0*k_n!r} 0.0 0.0 0.5 0", "pair_coeff * *"]
     s += ["neighbor 2e-8 bin", "neigh_modify delay 0 every 1 check yes", "fix nve all nve/sphere"]
-    if style in ("dust", "cpu"):
+    if style == "dust" or is_cpu(style):
         s += ["fix q all dust/orient"]
     s += [f"timestep {dt!r}", f"compute cn all coord/atom cutoff {2*r!r}", "compute nc all reduce sum c_cn",
-          "thermo_style custom step atoms c_nc", f"thermo {steps}", "run 0 post no", f"run {steps}"]
+          "thermo_style custom step atoms c_nc", "thermo 0", "run 0 post no", f"run {short_run(steps)}",
+          f"run {steps}"]
     return "\n".join(s) + "\n"
 
 
+def short_run(steps):
+    return max(10, steps // 5)
+
+
 def parse(out):
-    # the last run (the first is 'run 0')
-    loop = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", out)[-1]
-    res = {"loop_s": float(loop[0]), "steps": int(loop[1]), "natoms": int(loop[2])}
-    # the timing breakdown of the last run: "Section | min | avg | max | %varavg | %total" (Other: avg only)
+    # the last two runs (the first is 'run 0'), S1 < S2 steps.  Each run ends on its only output step ('thermo 0'),
+    # where LAMMPS's Kokkos Verlet copies all atom data to the host (at 1e7 atoms ~0.1-0.2 s): the per-step cost of
+    # a long run is the difference of the two, (t2 - t1) / (S2 - S1), for the loop and for each section (the *_step_s
+    # columns); the loop time of the longer run as LAMMPS reports it is kept as loop_s.
+    loops = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", out)[-2:]
+    (t1, s1, _), (t2, s2, n2) = [(float(a), int(b), int(c)) for a, b, c in loops]
+    res = {"loop_s": t2, "steps": s2, "natoms": n2, "short_steps": s1, "short_loop_s": t1,
+           "step_s": (t2 - t1) / (s2 - s1)}
+    # the timing breakdowns of the two runs: "Section | min | avg | max | %varavg | %total" (Other: avg only)
     for sec in ("Pair", "Neigh", "Comm", "Modify", "Output", "Other"):
-        lines = re.findall(rf"^{sec}\s*\|.*$", out, re.M)
+        lines = re.findall(rf"^{sec}\s*\|.*$", out, re.M)[-2:]
         try:
-            res[sec.lower() + "_s"] = float(lines[-1].split("|")[2])
-        except (IndexError, ValueError):
-            res[sec.lower() + "_s"] = float("nan")
+            a, b = (float(l.split("|")[2]) for l in lines)
+            res[sec.lower() + "_s"] = b
+            res[sec.lower() + "_step_s"] = (b - a) / (s2 - s1)
+        except (ValueError, TypeError):
+            res[sec.lower() + "_s"] = res[sec.lower() + "_step_s"] = float("nan")
     # thermo line of step 0 ('run 0'): step atoms c_nc (sum of coordination = 2 x contacts).  Step 0, because
     # compute coord/atom/kk is unreliable later with Kokkos device communication (it gave 0 after some runs and
     # differs by ~2 % with 'comm device' even for stock styles on the CPU); the scenes keep their contacts.
@@ -105,9 +128,10 @@ if args.write_input:
 rows = []
 out_csv = os.path.join(args.out, f"bench_kokkos{args.tag}.csv")
 os.makedirs(args.out, exist_ok=True)
-fields = ["scene", "style", "mode", "n_target", "natoms", "contacts", "steps", "loop_s", "pair_s", "neigh_s",
-          "comm_s", "modify_s", "output_s", "other_s", "monomer_steps_per_s", "contact_updates_per_s",
-          "pair_ns_per_contact", "wall_s"]
+secs = ("pair", "neigh", "comm", "modify", "output", "other")
+fields = ["scene", "style", "mode", "n_target", "natoms", "contacts", "steps", "loop_s", "short_steps",
+          "short_loop_s", "step_s"] + [f"{x}_s" for x in secs] + [f"{x}_step_s" for x in secs] + \
+    ["monomer_steps_per_s", "monomer_steps_per_s_reported", "contact_updates_per_s", "pair_ns_per_contact", "wall_s"]
 
 
 def write():
@@ -120,13 +144,14 @@ def write():
 for scene in args.scenes.split(","):
     for n in [float(x) for x in args.sizes.split(",")]:
         for style in args.styles.split(","):
-            if style == "cpu" and n > args.cpu_max:
+            ranks = int(style[3:] or 1) if is_cpu(style) else 0
+            if ranks == 1 and n > args.cpu_max or ranks > 1 and n > args.cpu_mpi_max:
                 continue
-            modes = (["throughput"] if style in args.throughput.split(",") else []) + \
-                (["breakdown"] if style in args.breakdown.split(",") and style != "cpu" else [])
+            modes = (["throughput"] if style in args.throughput.split(",") or ranks > 1 else []) + \
+                (["breakdown"] if style in args.breakdown.split(",") and not is_cpu(style) else [])
             for mode in modes:
-                if style == "cpu":
-                    steps = max(10, int(2e6 / n))
+                if is_cpu(style):
+                    steps = max(10, int(2e6 * ranks / n))
                 else:
                     steps = int(max(50, min(2000, args.work / n)))
                     if mode == "breakdown":
@@ -134,7 +159,10 @@ for scene in args.scenes.split(","):
                 env = dict(os.environ)
                 if mode == "breakdown":
                     env["CUDA_LAUNCH_BLOCKING"] = "1"
-                cmd = [lmp] + ([] if style == "cpu" else args.gpu_args.split()) + ["-in", "in.bench", "-log", "none"]
+                if ranks > 1:
+                    cmd = mpirun + [str(ranks), lmp_cpu, "-in", "in.bench", "-log", "none"]
+                else:
+                    cmd = [lmp] + ([] if ranks else args.gpu_args.split()) + ["-in", "in.bench", "-log", "none"]
                 with tempfile.TemporaryDirectory() as tmp:
                     with open(os.path.join(tmp, "in.bench"), "w") as f:
                         f.write(input_text(scene, n, style, steps))
@@ -149,14 +177,16 @@ for scene in args.scenes.split(","):
                     print(f"no contacts parsed {scene} {style} {n:g} {mode}:\n{p.stdout[-1500:]}", flush=True)
                     continue
                 row = {"scene": scene, "style": style, "mode": mode, "n_target": int(n), **res, "wall_s": wall}
-                row["monomer_steps_per_s"] = res["natoms"] * res["steps"] / res["loop_s"]
-                row["contact_updates_per_s"] = res["contacts"] * res["steps"] / res["loop_s"]
-                row["pair_ns_per_contact"] = 1e9 * res["pair_s"] / (res["contacts"] * res["steps"])
+                row["monomer_steps_per_s"] = res["natoms"] / res["step_s"]
+                row["monomer_steps_per_s_reported"] = res["natoms"] * res["steps"] / res["loop_s"]
+                row["contact_updates_per_s"] = res["contacts"] / res["step_s"]
+                row["pair_ns_per_contact"] = 1e9 * res["pair_step_s"] / res["contacts"]
                 rows.append(row)
                 write()
                 print(f"{scene:6s} {style:11s} {mode:10s} N={res['natoms']:9d} contacts={res['contacts']:.3g} "
-                      f"steps={res['steps']:5d} loop={res['loop_s']:.3f}s  {row['monomer_steps_per_s']/1e9:.3f} G monomer-steps/s"
-                      f"  pair {row['pair_ns_per_contact']:.3f} ns/contact  "
-                      f"[Pair {res['pair_s']:.3f} Neigh {res['neigh_s']:.3f} Comm {res['comm_s']:.3f} "
-                      f"Modify {res['modify_s']:.3f} Other {res['other_s']:.3f}]  wall {wall:.1f}s", flush=True)
+                      f"steps={res['steps']:5d} {1e3*res['step_s']:.4f} ms/step  {row['monomer_steps_per_s']/1e9:.3f} "
+                      f"G monomer-steps/s ({row['monomer_steps_per_s_reported']/1e9:.3f} from the loop time)  "
+                      f"pair {row['pair_ns_per_contact']:.3f} ns/contact  [ms/step: " +
+                      " ".join(f"{x.capitalize()} {1e3*res[x + '_step_s']:.4f}" for x in secs) +
+                      f"]  wall {wall:.1f}s", flush=True)
 write()

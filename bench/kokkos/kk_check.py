@@ -10,7 +10,7 @@ at the end every entry of compute dust/energy and the closure error max |E_tot(t
 
 Writes kk_check.csv (one row per scene) and exits non-zero if a scene misses the issue's acceptance (per step
 <= 1e-10 relative, closure within 10 % of the CPU style's)."""
-import argparse, csv, math, os, subprocess, sys, tempfile
+import argparse, csv, math, os, shutil, subprocess, sys, tempfile
 
 import numpy as np
 
@@ -19,6 +19,7 @@ root = os.path.dirname(os.path.dirname(here))
 ap = argparse.ArgumentParser()
 ap.add_argument("--out", default=os.environ.get("OUT", "."))
 ap.add_argument("--scenes", default="two,roll,clusters,wall,periodic")
+ap.add_argument("--keep", action="store_true", help="copy the energy files of each scene to --out")
 args = ap.parse_args()
 lmp, plugin = os.environ["LMP"], os.environ["PLUGIN"]
 kk_args = os.environ.get("KK_ARGS", "-k on g 1 -sf kk -pk kokkos neigh half newton off").split()
@@ -179,14 +180,21 @@ for name in args.scenes.split(","):
     with tempfile.TemporaryDirectory() as tmp:
         sc, ec = run(name, False, tmp)
         sk, ek = run(name, True, tmp)
+        if args.keep:
+            os.makedirs(args.out, exist_ok=True)
+            for tag in ("cpu", "kk"):
+                shutil.copy(os.path.join(tmp, f"e.{tag}"), os.path.join(args.out, f"e_{name}.{tag}"))
     row = {"scene": name, "natoms": len(sc[0]), "steps_compared": min(len(sc), len(sk))}
     worst_all = 0.0
     for q, s in cols.items():
         w = 0.0
         for A, B in zip(sc, sk):
             scale = max(np.abs(A[:, s]).max(), floor[q])
-            if scale > 0:
-                w = max(w, np.abs(A[:, s] - B[:, s]).max() / scale)
+            d = np.abs(A[:, s] - B[:, s]).max()
+            if not np.isfinite(d):
+                w = math.inf    # (max() would drop a NaN)
+            elif scale > 0:
+                w = max(w, d / scale)
         row["max_rel_" + q] = w
         worst_all = max(worst_all, w)
     # energies at the end (entries 1..13), relative to max(|entry|, 1e-6 E_kin(0))
@@ -199,7 +207,8 @@ for name in args.scenes.split(","):
     row["closure_kk_rel_ekin0"] = ck / ekin0
     row["closure_ratio"] = ck / cc if cc > 0 else float("nan")
     row["tangential_dissipation"] = ec[-1, 10] + ec[-1, 11] + ec[-1, 12]
-    row["pass"] = bool(worst_all <= 1e-10 and abs(row["closure_ratio"] - 1.0) <= 0.1 and len(sc) == 100
+    row["finite"] = bool(np.all(np.isfinite(ec)) and np.all(np.isfinite(ek)))
+    row["pass"] = bool(row["finite"] and worst_all <= 1e-10 and abs(row["closure_ratio"] - 1.0) <= 0.1 and len(sc) == 100
                        and row["tangential_dissipation"] > 0)
     ok = ok and row["pass"]
     rows.append(row)

@@ -22,7 +22,8 @@ for r in rows:
             pass
 scenes = [s for s in ("dense", "porous") if any(r["scene"] == s for r in rows)]
 styles = {"dust": ("dust/jkr/kk, all channels", "C1"), "dust_normal": ("dust/jkr/kk, normal only", "C0"),
-          "hooke": ("gran/hooke/history/kk", "0.4"), "cpu": ("dust/jkr, one CPU core", "C2")}
+          "hooke": ("gran/hooke/history/kk", "0.4"), "cpu": ("dust/jkr, one CPU core", "C2"),
+          "cpu16": ("dust/jkr, 16 CPU cores (MPI)", "C4")}
 fig, axes = plt.subplots(3, len(scenes), figsize=(5.5 * len(scenes), 12), squeeze=False)
 for c, scene in enumerate(scenes):
     ax = axes[0][c]
@@ -45,12 +46,12 @@ for c, scene in enumerate(scenes):
         pts = sorted((r["natoms"], r["pair_ns_per_contact"]) for r in rows
                      if r["scene"] == scene and r["style"] == st and
                      # GPU Pair time only from CUDA_LAUNCH_BLOCKING=1 runs (else it is the launch time)
-                     (r["mode"] == "breakdown" or st == "cpu"))
+                     (r["mode"] == "breakdown" or st.startswith("cpu")))
         if pts:
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", color=col, label=label)
     ax.set_xlabel("monomers N")
     ax.set_ylabel("Pair time per contact [ns]")
-    ax.set_title(f"{scene}: Pair time per contact (GPU: CUDA_LAUNCH_BLOCKING=1)")
+    ax.set_title(f"{scene}: Pair time per contact\n(GPU: CUDA_LAUNCH_BLOCKING=1)", fontsize=10)
     ax.legend(fontsize=7)
     ax = axes[2][c]
     br = sorted((r for r in rows if r["scene"] == scene and r["style"] == "dust" and r["mode"] == "breakdown"),
@@ -58,14 +59,21 @@ for c, scene in enumerate(scenes):
     if br:
         x = range(len(br))
         bottom = [0.0] * len(br)
-        for sec, col in (("pair_s", "C1"), ("neigh_s", "C0"), ("comm_s", "C2"), ("modify_s", "C3"),
-                         ("output_s", "C4"), ("other_s", "0.6")):
-            frac = [r[sec] / r["loop_s"] for r in br]
-            ax.bar(x, frac, bottom=bottom, color=col, label=sec[:-2].capitalize())
+        secs = (("pair", "C1"), ("neigh", "C0"), ("comm", "C2"), ("modify", "C3"), ("output", "C4"), ("other", "0.6"))
+
+        def part(r, sec):
+            # per-step sections of a long run (difference of two runs) where the CSV has them; a difference can
+            # come out slightly negative (timer noise of short runs): counted as 0
+            v = r[sec + "_step_s"] if isinstance(r.get("step_s"), float) else r[sec + "_s"]
+            return max(v, 0.0)
+
+        for sec, col in secs:
+            frac = [part(r, sec) / sum(part(r, s) for s, _ in secs) for r in br]
+            ax.bar(x, frac, bottom=bottom, color=col, label=sec.capitalize())
             bottom = [b + f for b, f in zip(bottom, frac)]
         ax.set_xticks(list(x))
         ax.set_xticklabels([f"{r['natoms']:.0e}" for r in br], rotation=45, fontsize=7)
-        ax.set_ylabel("fraction of loop time")
+        ax.set_ylabel("fraction of the time per step")
         ax.set_title(f"{scene}: dust/jkr/kk breakdown (blocking launches)")
         ax.legend(fontsize=7)
 fig.tight_layout()
