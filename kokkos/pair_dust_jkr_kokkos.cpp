@@ -17,6 +17,7 @@
 #include "memory_kokkos.h"
 #include "modify.h"
 #include "neigh_request.h"
+#include "neigh_list_kokkos.h"
 #include "neighbor.h"
 #include "update.h"
 
@@ -109,6 +110,31 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::flush_book(doubl
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_book);
   for (int k = 0; k < DustAgg::Book::N; ++k) book[k] += h(k);
   Kokkos::deep_copy(d_book, 0.0);
+}
+
+// single() (PairDustJKR::single) finds the pair's history here: the base class reads the host list and history
+// arrays, which a Kokkos device list and history do not fill (stretched contacts would read as broken)
+template <class DeviceType> bool PairDustJKRKokkos<DeviceType>::contact_flag(int i, int j, double **hist_out)
+{
+  *hist_out = nullptr;
+  if (!list || !fix_historyKK) return false;
+  if (host_copy_step != update->ntimestep || host_copy_build != neighbor->ncalls) {
+    auto *k_list = static_cast<NeighListKokkos<DeviceType> *>(list);
+    h_neighbors = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), k_list->d_neighbors);
+    h_numneigh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), k_list->d_numneigh);
+    fix_historyKK->k_firstvalue.sync_host();
+    if (fix_orientKK) fix_orientKK->sync_host();
+    host_copy_step = update->ntimestep;
+    host_copy_build = neighbor->ncalls;
+  }
+  static_assert(std::is_same_v<typename DAT::tdual_float_2d::array_layout, Kokkos::LayoutRight>,
+                "a contact's history doubles are contiguous");
+  auto &hv = fix_historyKK->k_firstvalue.h_view;
+  const int nrows = h_numneigh.extent(0);
+  auto numneigh = [&](int a) { return a < nrows ? h_numneigh(a) : 0; };
+  auto neigh = [&](int a, int jj) { return h_neighbors(a, jj); };
+  auto hist = [&](int a, int jj) { return &hv(a, size_history * jj); };
+  return find_history(i, j, atom->nlocal, numneigh, neigh, hist, hist_out);
 }
 
 template <class DeviceType> void PairDustJKRKokkos<DeviceType>::compute(int eflag_in, int vflag_in)

@@ -70,10 +70,18 @@ template <class DeviceType> class PairDustJKRKokkos : public PairDustJKR, public
   template <class Normal, class Damping> void launch_channels();
   template <class Normal, class Damping, int CH> void launch();
 
+ protected:
+  bool contact_flag(int i, int j, double **hist_out) override;
+
  private:
   FixNeighHistoryKokkos<DeviceType> *fix_historyKK;
   FixDustOrientKokkos<DeviceType> *fix_orientKK;
   int neighflag;
+  // single() runs on the host (compute pair/local): host copies of the device list, refreshed once per step and
+  // neighbor list build, with the history and the orientations synchronized at the same time
+  typename AT::t_neighbors_2d::HostMirror h_neighbors;
+  typename AT::t_int_1d::HostMirror h_numneigh;
+  bigint host_copy_step = -1, host_copy_build = -1;
 };
 
 }    // namespace LAMMPS_NS

@@ -324,6 +324,42 @@ KOKKOS_TEST(GrowKeepsDeviceRows)
 #endif
 }
 
+// compute pair/local through single(): the kk pair looks the history up in host copies of its device list and
+// history.  Two monomers at the equilibrium spacing, spinning, pulled apart at 0.49 v_s: the neck stretches
+// (delta < 0 while the contact holds) and the pair rebounds; every value p1..p7 equals the CPU style's.
+KOKKOS_TEST(PairLocalSeesStretchedContacts)
+{
+#ifdef DUSTAGG_KOKKOS
+  const double dt = ice.period() / 100.0;
+  auto scene = two_monomer_setup(ice.r, ice.rho, -ice.scales().delta0, -0.98 * ice.v_stick(), dt, "dust/jkr",
+                                 "ice_wada2007", "off");
+  scene.insert(scene.end(), {"set atom 1 omega 0 2e7 3e7", "set atom 2 omega 0 -1e7 0",
+                             "compute pl all pair/local p1 p2 p3 p4 p5 p6 p7",
+                             "compute pls all reduce sum c_pl[1] c_pl[2] c_pl[3] c_pl[4] c_pl[5] c_pl[6] c_pl[7] inputs local"});
+  auto samples = [&](const std::vector<const char *> &args) {
+    std::vector<std::vector<double>> out;
+    Lmp L(MPI_COMM_WORLD, false, args);
+    L.cmds(scene);
+    for (int k = 0; k < 40; ++k) {
+      L.cmd("run 5 post no");
+      std::vector<double> row;
+      for (int c = 1; c <= 7; ++c) row.push_back(L.equal("c_pls[" + std::to_string(c) + "]"));
+      out.push_back(row);
+    }
+    return out;
+  };
+  const auto cpu = samples({}), kk = samples(KK);
+  int stretched = 0;
+  for (size_t k = 0; k < cpu.size(); ++k) {
+    if (cpu[k][0] == 1.0 && cpu[k][1] < 0.0) ++stretched;
+    for (int c = 0; c < 7; ++c)    // same trajectory to ~1e-15; 1e-9 of the value or of the scale (F_c for p4)
+      EXPECT_NEAR(kk[k][c], cpu[k][c], 1e-9 * std::max(std::fabs(cpu[k][c]), c == 3 ? ice.scales().Fc : 1e-30))
+          << "sample " << k << " p" << c + 1;
+  }
+  EXPECT_GT(stretched, 2);    // the scene has stretched contacts to see
+#endif
+}
+
 // restart files: kk -> CPU and CPU -> kk continue the run as an uninterrupted CPU run does (a spinning, sliding
 // contact; a cluster on a wall with wall history and wall restart data); CPU -> CPU is the control
 KOKKOS_TEST(RestartBothWays)

@@ -1,11 +1,8 @@
 #!/usr/bin/env python3
 """Throughput of pair dust/jkr/kk (+ fix dust/orient/kk, fix nve/sphere/kk) on one GPU against stock
-gran/hooke/history/kk on the same particle set, and against the CPU dust/jkr (issue 5).  Scenes, N = 1e4 .. 1e7:
-
-  dense   relaxed simple cubic packing at the JKR equilibrium spacing, periodic: every listed pair touches
-          (coordination 6)
-  porous  two spheres cut from a diamond lattice at the equilibrium spacing (coordination 4, filling factor 0.34)
-          colliding head-on at 2 m/s
+gran/hooke/history/kk on the same particle set, and against the CPU dust/jkr (issue 5).  Scenes (scenes.py),
+N = 1e4 .. 1e7: dense (relaxed simple cubic packing, periodic, coordination 6) and porous (two diamond-lattice
+spheres colliding head-on, coordination 4).
 
 Styles: dust (all channels inelastic), dust_normal (rolling, sliding, twisting no), hooke (gran/hooke/history/kk,
 the only stock granular Kokkos style), cpu (dust/jkr, the CPU style on one core, N <= --cpu-max), cpuK (the CPU
@@ -19,10 +16,9 @@ per step the same way.
       [LMP_CPU=lmp_mpi PLUGIN_CPU=dustaggplugin_mpi.so MPIRUN="mpirun -np" ... --styles ...,cpu16]
 
 Writes bench_kokkos.csv; plot_kokkos.py makes the PNG from it."""
-import argparse, csv, math, os, re, subprocess, sys, tempfile, time
+import argparse, csv, os, re, subprocess, sys, tempfile, time
 
 here = os.path.dirname(os.path.abspath(__file__))
-root = os.path.dirname(os.path.dirname(here))
 ap = argparse.ArgumentParser()
 ap.add_argument("--out", default=os.environ.get("OUT", "."))
 ap.add_argument("--sizes", default="1e4,3e4,1e5,3e5,1e6,3e6,1e7")
@@ -41,11 +37,10 @@ args = ap.parse_args()
 lmp, plugin = os.environ["LMP"], os.environ["PLUGIN"]
 lmp_cpu, plugin_cpu = os.environ.get("LMP_CPU", lmp), os.environ.get("PLUGIN_CPU", plugin)
 mpirun = os.environ.get("MPIRUN", "mpirun --allow-run-as-root --oversubscribe -np").split()
-mat = os.path.join(root, "potentials", "dustagg.materials")
 
 # the ice monomers of the tests (ice.py)
 sys.path.insert(0, here)
-from ice import r, rho, delta0, k_n, v_stick, dt, a  # noqa: E402
+from scenes import scene_commands  # noqa: E402
 
 
 def is_cpu(style):
@@ -53,38 +48,10 @@ def is_cpu(style):
 
 
 def input_text(scene, n, style, steps):
-    s = [f"plugin load {plugin_cpu if is_cpu(style) and style[3:] else plugin}", "units si", "atom_style sphere",
-         "atom_modify map array", "newton off", "comm_modify vel yes"]
-    if scene == "dense":
-        m = max(2, round(n ** (1.0 / 3.0)))
-        s += ["boundary p p p", f"lattice sc {a!r}", f"region box block 0 {m} 0 {m} 0 {m}", "create_box 1 box",
-              "create_atoms 1 box"]
-    else:
-        ad = 4.0 * a / math.sqrt(3.0)              # diamond: nearest neighbours at a
-        rs = (0.5 * n / (8.0 / ad ** 3) / (4.0 / 3.0 * math.pi)) ** (1.0 / 3.0)
-        gap = 0.5 * a
-        L = 2.0 * rs + 2.0 * a
-        s += ["boundary s s s", f"lattice diamond {ad!r}",
-              f"region box block {-2*L!r} {2*L!r} {-L!r} {L!r} {-L!r} {L!r} units box", "create_box 1 box",
-              f"region s1 sphere {-rs-gap!r} 0 0 {rs!r} units box", f"region s2 sphere {rs+gap!r} 0 0 {rs!r} units box",
-              "create_atoms 1 region s1", "create_atoms 1 region s2",
-              f"group g1 region s1", f"group g2 region s2"]
-    s += [f"set type 1 diameter {2*r!r}", f"set type 1 density {rho!r}"]
-    if scene == "dense":
-        s += ["velocity all create 300 4928 loop geom"]
-    else:
-        s += ["velocity g1 set 1.0 0 0 units box", "velocity g2 set -1.0 0 0 units box"]
-    if style in ("dust", "dust_normal") or is_cpu(style):
-        opts = "" if style != "dust_normal" else " rolling no sliding no twisting no"
-        s += [f"pair_style dust/jkr{opts}", f"pair_coeff * * {mat} ice_wada2007"]
-    else:
-        # linear spring of the JKR stiffness, tangential 2/7 of it, no damping, friction 0.5
-        s += [f"pair_style gran/hooke/history {k_n!r} {2.0/7.0*k_n!r} 0.0 0.0 0.5 0", "pair_coeff * *"]
-    s += ["neighbor 2e-8 bin", "neigh_modify delay 0 every 1 check yes", "fix nve all nve/sphere"]
-    if style == "dust" or is_cpu(style):
-        s += ["fix q all dust/orient"]
-    s += [f"timestep {dt!r}", f"compute cn all coord/atom cutoff {2*r!r}", "compute nc all reduce sum c_cn",
-          "thermo_style custom step atoms c_nc", "thermo 0", "run 0 post no", f"run {short_run(steps)}",
+    # the CPU styles run the dust scene (all channels) with the CPU build's plugin where given
+    s = scene_commands(scene, n, "dust" if is_cpu(style) else style,
+                       plugin_cpu if is_cpu(style) and style[3:] else plugin)
+    s += ["thermo_style custom step atoms c_nc", "thermo 0", "run 0 post no", f"run {short_run(steps)}",
           f"run {steps}"]
     return "\n".join(s) + "\n"
 

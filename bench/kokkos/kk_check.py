@@ -27,7 +27,7 @@ mat = os.path.join(root, "potentials", "dustagg.materials")
 
 # the ice monomers of the tests (ice.py)
 sys.path.insert(0, here)
-from ice import r, rho, delta0, k_n, v_stick, dt, a, Fc  # noqa: E402
+from ice import r, rho, v_stick, dt, a, Fc  # noqa: E402
 
 
 def header(box, boundary="f f f"):

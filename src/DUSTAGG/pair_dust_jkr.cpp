@@ -519,21 +519,10 @@ bool PairDustJKR::contact_flag(int i, int j, double **hist_out)
 {
   *hist_out = nullptr;
   if (!list || !fix_history || !fix_history->firstvalue) return false;
-  // the half list holds the pair once, in the row of i (as compute pair/local asks) or of an owned j
-  const int rows[2][2] = {{i, j}, {j, i}};
-  for (const auto &row : rows) {
-    const int a = row[0], b = row[1];
-    if (a >= atom->nlocal) continue;
-    int *jlist = list->firstneigh[a];
-    for (int jj = 0; jj < list->numneigh[a]; jj++) {
-      if ((jlist[jj] & NEIGHMASK) == b) {
-        double *h = &fix_history->firstvalue[a][size_history * jj];
-        *hist_out = h;
-        return h[0] != 0.0;
-      }
-    }
-  }
-  return false;
+  auto numneigh = [&](int a) { return list->numneigh[a]; };
+  auto neigh = [&](int a, int jj) { return list->firstneigh[a][jj]; };
+  auto hist = [&](int a, int jj) { return &fix_history->firstvalue[a][size_history * jj]; };
+  return find_history(i, j, atom->nlocal, numneigh, neigh, hist, hist_out);
 }
 
 /* ----------------------------------------------------------------------

@@ -110,7 +110,26 @@ class PairDustJKR : public Pair {
   void layout_history();
   DustAgg::TangentialParams tangential(int itype, int jtype, const DustAgg::ContactScales &sc);
   template <class Normal> double cut_for(int i, int j);
-  bool contact_flag(int i, int j, double **hist_out);
+  // the stored history of pair (i,j) for single(), from the half list and fix NEIGH_HISTORY's host arrays
+  // (the kk pair looks it up in host copies of its device list and history)
+  virtual bool contact_flag(int i, int j, double **hist_out);
+  // the half list holds the pair once, in the row of i (as compute pair/local asks) or of an owned j:
+  // numneigh(a), neigh(a, jj) and hist(a, jj) (the history doubles of that entry) read some copy of list and history
+  template <class NumNeigh, class Neigh, class Hist>
+  static bool find_history(int i, int j, int nlocal, NumNeigh numneigh, Neigh neigh, Hist hist, double **hist_out)
+  {
+    const int rows[2][2] = {{i, j}, {j, i}};
+    for (const auto &row : rows) {
+      const int a = row[0], b = row[1];
+      if (a >= nlocal) continue;
+      for (int jj = 0; jj < numneigh(a); jj++)
+        if ((neigh(a, jj) & NEIGHMASK) == b) {
+          *hist_out = hist(a, jj);
+          return (*hist_out)[0] != 0.0;
+        }
+    }
+    return false;
+  }
 };
 
 }    // namespace LAMMPS_NS
