@@ -29,9 +29,9 @@ def porous_geometry(n, gap=None):
     return ad, rs, gap, 2.0 * rs + 2.0 * a
 
 
-def porous_closest(n, gap=None):
-    """the smallest distance between a monomer of one sphere and one of the other (LAMMPS's lattice sites near
-    the point where the spheres face each other)"""
+def porous_approach(n, gap=None):
+    """how far the spheres move towards each other (along x) before the first two monomers of different spheres
+    touch (centres 2r apart), from LAMMPS's lattice sites near the point where the spheres face each other"""
     ad, rs, gap, _ = porous_geometry(n, gap)
     m = 4
     sites = [(ad * (i + bx), ad * (j + by), ad * (k + bz)) for i in range(-m, m) for j in range(-m, m)
@@ -39,13 +39,20 @@ def porous_closest(n, gap=None):
     c1, c2 = -rs - gap, rs + gap
     s1 = [p for p in sites if (p[0] - c1) ** 2 + p[1] ** 2 + p[2] ** 2 <= rs * rs]
     s2 = [p for p in sites if (p[0] - c2) ** 2 + p[1] ** 2 + p[2] ** 2 <= rs * rs]
-    return min(math.dist(p, q) for p in s1 for q in s2)
+    best = math.inf
+    for p in s1:
+        for q in s2:
+            perp2 = (q[1] - p[1]) ** 2 + (q[2] - p[2]) ** 2
+            if perp2 < 4.0 * r * r:
+                best = min(best, (q[0] - p[0]) - math.sqrt(4.0 * r * r - perp2))
+    return best
 
 
-def scene_commands(scene, n, style, plugin, gap=None, speed=1.0):
+def scene_commands(scene, n, style, plugin, gap=None, speed=1.0, timestep=dt):
     """n monomers (about: whole lattice cells / sites inside the spheres); gap: between the porous spheres (default
     a/2: at 2 m/s they touch after ~4000 steps of dt = T_n/100, so the benchmark's timed steps see the clusters'
-    own contacts before the impact); speed: of each porous sphere towards the other [m/s]"""
+    own contacts before the impact); speed: of each porous sphere towards the other [m/s]; timestep: T_n/100 by
+    default"""
     s = [f"plugin load {plugin}", "units si", "atom_style sphere", "atom_modify map array", "newton off",
          "comm_modify vel yes"]
     if scene == "dense":
@@ -77,5 +84,5 @@ def scene_commands(scene, n, style, plugin, gap=None, speed=1.0):
     s += ["neighbor 2e-8 bin", "neigh_modify delay 0 every 1 check yes", "fix nve all nve/sphere"]
     if style == "dust":
         s += ["fix q all dust/orient"]
-    s += [f"timestep {dt!r}", f"compute cn all coord/atom cutoff {2*r!r}", "compute nc all reduce sum c_cn"]
+    s += [f"timestep {timestep!r}", f"compute cn all coord/atom cutoff {2*r!r}", "compute nc all reduce sum c_cn"]
     return s

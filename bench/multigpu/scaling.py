@@ -19,8 +19,8 @@ import argparse, csv, os, re, subprocess, sys, tempfile, time
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(here), "kokkos"))
 from scenes import scene_commands  # noqa: E402
-from scenes import porous_closest  # noqa: E402
-from ice import a, r, dt  # noqa: E402
+from scenes import porous_approach  # noqa: E402
+from ice import a, period  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--out", default=os.environ.get("OUT", "."))
@@ -29,6 +29,8 @@ ap.add_argument("--strong", type=float, default=1e7, help="monomers in all (stro
 ap.add_argument("--weak", type=float, default=1e7, help="monomers per rank (weak scaling); 0: none")
 ap.add_argument("--check-steps", type=int, default=1000)
 ap.add_argument("--timing-steps", type=int, default=200, help="S2 (S1 = S2/5)")
+ap.add_argument("--steps-per-period", type=float, default=100.0,
+                help="dt = T_n / this (the closure error falls with dt; 100 is the benchmark's)")
 ap.add_argument("--kk", default="-k on g {ranks} -sf kk -pk kokkos neigh half newton off comm device",
                 help="Kokkos arguments; {ranks} becomes the rank count (one GPU per rank)")
 args = ap.parse_args()
@@ -40,11 +42,12 @@ OBS = ["contacts", "rg"] + [f"e{k}" for k in range(1, 14)]
 
 def input_text(n):
     # the spheres 0.02 a apart at 5 m/s each (1.7 v_s, so that contacts roll, slide and break; with no gap the
-    # lattice site on the plane between them would be created twice); the closest monomers of the two are
-    # 1.63 a apart: an approach run brings them to 20 steps before the impact, then the checked steps begin
+    # lattice site on the plane between them would be created twice); an approach run brings them to 20 steps
+    # before the first two monomers of different spheres touch, then the checked steps begin
     gap, speed = 0.02 * a, 5.0
-    s = scene_commands("porous", n, "dust", plugin, gap=gap, speed=speed)
-    approach = max(0, int((porous_closest(n, gap) - 2.0 * r) / (2.0 * speed * dt)) - 20)
+    step = period / args.steps_per_period
+    s = scene_commands("porous", n, "dust", plugin, gap=gap, speed=speed, timestep=step)
+    approach = max(0, int(porous_approach(n, gap) / (2.0 * speed * step)) - 20)
     c, s1, s2 = args.check_steps, max(10, args.timing_steps // 5), args.timing_steps
     s += ["compute rg all gyration", "compute e all dust/energy",
           "thermo_style custom step c_nc c_rg " + " ".join(f"c_e[{k}]" for k in range(1, 14)),
