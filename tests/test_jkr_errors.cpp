@@ -118,6 +118,16 @@ TEST(JkrErrorsTest, NonPositiveRadius)
   expect_error(l, "requires all atom radii > 0");
 }
 
+// two atoms at one position (e.g. two create_atoms regions sharing a lattice site) have no contact normal
+TEST(JkrErrorsTest, CoincidentAtoms)
+{
+  auto l = ready();
+  l.insert(l.end(), {"create_atoms 1 single -1.0006e-7 0 0 units box", "set type 1 diameter 2e-7",
+                     "set type 1 density 1000", "pair_style dust/jkr",
+                     "pair_coeff * * " + potentials() + " ice_wada2007", "neighbor 2e-8 bin", "run 1 post no"});
+  expect_error(l, "are at the same position (created twice?)");
+}
+
 TEST(JkrErrorsTest, GhostVelocitiesRequired)
 {
   auto l = ready();

@@ -460,6 +460,9 @@ template <class Normal, class Damping, int CH, int EVFLAG, int NEWTON_PAIR> void
         touch[jj] = 0;
         continue;
       }
+      if (dot3(in.dx, in.dx) == 0.0)    // no contact normal: NaN everywhere after this
+        error->one(FLERR, "Pair dust/jkr: atoms {} and {} are at the same position (created twice?)", tag[i],
+                   tag[j]);
       const int jtype = type[j];
       // contact scales (a cube root) and tangential parameters depend only on the two radii and types
       ScaleCache &cache = scale_cache[itype * ntp1 + jtype];
