@@ -206,19 +206,24 @@ void PairDustJKRKokkos<DeviceType>::launch()
     fu.twist_inelastic = (twisting_mode == CHANNEL_INELASTIC);
   };
   const Kokkos::RangePolicy<DeviceType> policy(0, list->inum);
+  // the functor of this run's half-list flavour (GPUs have HALFTHREAD lists only), reduced into target
+  auto reduce = [&](auto ev, auto &target) {
+    constexpr int EV = decltype(ev)::value;
+    auto run = [&](auto fu) {
+      fill(fu);
+      Kokkos::parallel_reduce(policy, fu, target);
+    };
+#ifdef LMP_KOKKOS_GPU
+    run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, EV>());
+#else
+    if (neighflag == HALF) run(PairFunctor<DeviceType, Normal, Damping, CH, HALF, EV>());
+    else run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, EV>());
+#endif
+  };
   if (evflag) {
     // energy/virial step: the sums come to the host (book included)
     Acc<NACC_EV> acc;
-    auto run = [&](auto fu) {
-      fill(fu);
-      Kokkos::parallel_reduce(policy, fu, acc);
-    };
-#ifdef LMP_KOKKOS_GPU
-    run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, 1>());    // with GPUs, half lists are HALFTHREAD
-#else
-    if (neighflag == HALF) run(PairFunctor<DeviceType, Normal, Damping, CH, HALF, 1>());
-    else run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, 1>());
-#endif
+    reduce(std::integral_constant<int, 1>(), acc);
     double *book = fix_book->book;
     for (int k = 0; k < DustAgg::Book::N; ++k) book[k] += acc.v[k];
     for (int k = 0; k < 3; ++k) eng_tangential[k] += acc.v[DustAgg::Book::N + k];
@@ -228,16 +233,7 @@ void PairDustJKRKokkos<DeviceType>::launch()
   } else {
     // the book stays on the device: reduce into a device view, add it to d_book
     auto acc = d_acc;
-    auto run = [&](auto fu) {
-      fill(fu);
-      Kokkos::parallel_reduce(policy, fu, acc);
-    };
-#ifdef LMP_KOKKOS_GPU
-    run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, 0>());    // with GPUs, half lists are HALFTHREAD
-#else
-    if (neighflag == HALF) run(PairFunctor<DeviceType, Normal, Damping, CH, HALF, 0>());
-    else run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, 0>());
-#endif
+    reduce(std::integral_constant<int, 0>(), acc);
     auto book = d_book;
     Kokkos::parallel_for(
         Kokkos::RangePolicy<DeviceType>(0, DustAgg::Book::N), KOKKOS_LAMBDA(const int k) { book(k) += acc().v[k]; });
