@@ -36,7 +36,6 @@ PairDustJKRKokkos<DeviceType>::PairDustJKRKokkos(LAMMPS *lmp)  :
   datamask_read = X_MASK | V_MASK | OMEGA_MASK | F_MASK | TORQUE_MASK | TYPE_MASK | TAG_MASK | RMASS_MASK | RADIUS_MASK;
   datamask_modify = F_MASK | TORQUE_MASK;
   d_book = Kokkos::View<double[DustAgg::Book::N], DeviceType>("dust/jkr/kk:book");
-  d_acc = Kokkos::View<DustKK::Acc<DustAgg::Book::N>, DeviceType>("dust/jkr/kk:acc");
 }
 
 template <class DeviceType> PairDustJKRKokkos<DeviceType>::~PairDustJKRKokkos() {}

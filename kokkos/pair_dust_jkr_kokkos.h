@@ -63,7 +63,6 @@ template <class DeviceType> class PairDustJKRKokkos : public PairDustJKR, public
   typename ArrayTypes<DeviceType>::t_float_2d d_quat;
   DAT::tdual_float_2d k_quat_copy;    // only when fix dust/orient is a host style
   Kokkos::View<double[DustAgg::Book::N], DeviceType> d_book;    // this rank's unflushed share of the book
-  Kokkos::View<DustKK::Acc<DustAgg::Book::N>, DeviceType> d_acc;    // one launch's book
 
   // per (normal, damping) law: the kernels over the channel bits (pair_dust_jkr_kokkos_impl.h); public, as
   // nvcc requires of functions that hold device lambdas

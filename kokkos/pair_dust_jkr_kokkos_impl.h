@@ -160,6 +160,24 @@ template <class DeviceType, class Normal, class Damping, int CH, int NEIGHFLAG, 
   }
 };
 
+// steps without energy or virial: one parallel_for, one thread per atom, each adding its book to the device book
+// atomically where nonzero (creations, breaks, corrections, damping).  Kokkos' CUDA range reduce caps its grid at
+// block-size blocks (256 x 256 threads, ~5 atoms per thread at 3e5 monomers) and needed a second launch to add
+// the sum to the book; this is 12-14 % faster per step on an H100 (kokkos/README.md)
+template <class F> struct PairBookAtomic {
+  typedef typename F::device_type device_type;
+  F fu;
+  Kokkos::View<double[Book::N], device_type> book;
+  KOKKOS_INLINE_FUNCTION void operator()(const int ii) const
+  {
+    typename F::value_type acc;
+    fu.init(acc);
+    fu(ii, acc);
+    for (int k = 0; k < Book::N; ++k)
+      if (acc.v[k] != 0.0) Kokkos::atomic_add(&book(k), acc.v[k]);
+  }
+};
+
 }    // namespace DustKK
 
 template <class DeviceType>
@@ -206,12 +224,12 @@ void PairDustJKRKokkos<DeviceType>::launch()
     fu.twist_inelastic = (twisting_mode == CHANNEL_INELASTIC);
   };
   const Kokkos::RangePolicy<DeviceType> policy(0, list->inum);
-  // the functor of this run's half-list flavour (GPUs have HALFTHREAD lists only), reduced into target
-  auto reduce = [&](auto ev, auto &target) {
+  // the functor of this run's half-list flavour (GPUs have HALFTHREAD lists only), filled and handed to go
+  auto with_functor = [&](auto ev, auto go) {
     constexpr int EV = decltype(ev)::value;
     auto run = [&](auto fu) {
       fill(fu);
-      Kokkos::parallel_reduce(policy, fu, target);
+      go(fu);
     };
 #ifdef LMP_KOKKOS_GPU
     run(PairFunctor<DeviceType, Normal, Damping, CH, HALFTHREAD, EV>());
@@ -223,7 +241,7 @@ void PairDustJKRKokkos<DeviceType>::launch()
   if (evflag) {
     // energy/virial step: the sums come to the host (book included)
     Acc<NACC_EV> acc;
-    reduce(std::integral_constant<int, 1>(), acc);
+    with_functor(std::integral_constant<int, 1>(), [&](auto fu) { Kokkos::parallel_reduce(policy, fu, acc); });
     double *book = fix_book->book;
     for (int k = 0; k < DustAgg::Book::N; ++k) book[k] += acc.v[k];
     for (int k = 0; k < 3; ++k) eng_tangential[k] += acc.v[DustAgg::Book::N + k];
@@ -231,12 +249,10 @@ void PairDustJKRKokkos<DeviceType>::launch()
     if (vflag_global)
       for (int k = 0; k < 6; ++k) virial[k] += acc.v[DustAgg::Book::N + 4 + k];
   } else {
-    // the book stays on the device: reduce into a device view, add it to d_book
-    auto acc = d_acc;
-    reduce(std::integral_constant<int, 0>(), acc);
-    auto book = d_book;
-    Kokkos::parallel_for(
-        Kokkos::RangePolicy<DeviceType>(0, DustAgg::Book::N), KOKKOS_LAMBDA(const int k) { book(k) += acc().v[k]; });
+    // the book stays on the device (d_book)
+    with_functor(std::integral_constant<int, 0>(), [&](auto fu) {
+      Kokkos::parallel_for(policy, PairBookAtomic<decltype(fu)>{fu, d_book});
+    });
   }
   fix_historyKK->k_firstflag.template modify<DeviceType>();
   fix_historyKK->k_firstvalue.template modify<DeviceType>();
