@@ -33,6 +33,7 @@ FixDustOrientKokkos<DeviceType>::FixDustOrientKokkos(LAMMPS *lmp, int narg, char
   atomKK = (AtomKokkos *) atom;
   execution_space = ExecutionSpaceFromDevice<DeviceType>::space;
   forward_comm_device = exchange_comm_device = sort_device = 1;
+  comm_forward = 7;    // the host (classic) path carries omega too (pack_forward_comm); the device path 4 values
   datamask_read = OMEGA_MASK | MASK_MASK;
   datamask_modify = EMPTY_MASK;
 
@@ -154,19 +155,39 @@ template <class DeviceType> void FixDustOrientKokkos<DeviceType>::unpack_restart
   k_quat.modify_host();
 }
 
-// host (classic) communication paths
+// host (classic) forward communication, which LAMMPS uses with several ranks on GPUs without GPU-aware MPI
+// ('gpu/aware off', or an MPI without CUDA support) and with 'comm no'.  There CommKokkos::forward_comm (LAMMPS
+// 4Feb2025) synchronizes only x and v to the host before the atom style packs x, v and omega, and marks only x
+// and v modified after the unpack: the ghosts' omega on the device stays that of the last re-neighboring (and
+// the host packs a stale omega).  The pair needs the ghosts' omega (twisting, correction booking), so on this path
+// the quaternion message carries each atom's current omega as well
 template <class DeviceType>
-int FixDustOrientKokkos<DeviceType>::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
+int FixDustOrientKokkos<DeviceType>::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
   k_quat.sync_host();
-  return FixDustOrient::pack_forward_comm(n, list, buf, pbc_flag, pbc);
+  atomKK->sync(Host, OMEGA_MASK);
+  double **omega = atom->omega;
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    const int j = list[i];
+    for (int k = 0; k < 4; ++k) buf[m++] = quat[j][k];
+    for (int k = 0; k < 3; ++k) buf[m++] = omega[j][k];
+  }
+  return m;
 }
 
 template <class DeviceType> void FixDustOrientKokkos<DeviceType>::unpack_forward_comm(int n, int first, double *buf)
 {
   k_quat.sync_host();
-  FixDustOrient::unpack_forward_comm(n, first, buf);
+  atomKK->sync(Host, OMEGA_MASK);
+  double **omega = atom->omega;
+  int m = 0;
+  for (int i = first; i < first + n; ++i) {
+    for (int k = 0; k < 4; ++k) quat[i][k] = buf[m++];
+    for (int k = 0; k < 3; ++k) omega[i][k] = buf[m++];
+  }
   k_quat.modify_host();
+  atomKK->modified(Host, OMEGA_MASK);
 }
 
 /* ----------------------------------------------------------------------

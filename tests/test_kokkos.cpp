@@ -460,4 +460,29 @@ KOKKOS_TEST(MigrationAcrossRanks)
 #endif
 }
 
+// the same with LAMMPS's classic (host) communication, as GPU runs on several ranks without GPU-aware MPI use it:
+// fix dust/orient/kk's host forward communication then carries quaternions and omega (on a GPU the classic atom
+// communication leaves the ghosts' omega stale on the device; with OpenMP host and device share memory, so this
+// checks the host path's packing, not that staleness)
+KOKKOS_TEST(MigrationClassicComm)
+{
+#ifdef DUSTAGG_KOKKOS
+  int nprocs = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  const double a = 2.0 * ice.r - ice.scales().delta0;
+  const int nsteps = 3000;
+  const double drift = 0.5 * 4.4 * 6 * a / (nsteps * ice.period() / 100.0);
+  Spec sp{clusters(4, "off", "p p p", drift)};
+  sp.after = nsteps;
+  sp.extra = {"count(all)"};
+  const Trace cpu = run_trace(sp, {});
+  std::vector<const char *> kk = KK;
+  if (nprocs > 1) kk[3] = "1";
+  kk.insert(kk.end(), {"comm", "no"});
+  const Trace kkt = run_trace(sp, kk);
+  compare(nprocs > 1 ? "classic comm, 2 ranks" : "classic comm, 1 rank", cpu, kkt, 1e-6);
+  if (nprocs > 1) EXPECT_EQ(kkt.migrated, cpu.migrated);
+#endif
+}
+
 DUSTTEST_MPI_MAIN
