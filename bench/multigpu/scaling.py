@@ -162,7 +162,7 @@ for mode, mk in (("strong", "o-"), ("weak", "s--")):
     rs = [r for r in rows if r["mode"] == mode and "efficiency" in r]
     if rs:
         ax[0].plot([r["ranks"] for r in rs], [r["efficiency"] for r in rs], mk, label=mode)
-ax[0].set_xlabel("MPI ranks (GPUs)")
+ax[0].set_xlabel("MPI ranks")
 ax[0].set_ylabel("parallel efficiency")
 ax[0].set_ylim(0, 1.1)
 ax[0].legend()
