@@ -117,14 +117,13 @@ template <class DeviceType> bool PairDustJKRKokkos<DeviceType>::contact_flag(int
 {
   *hist_out = nullptr;
   if (!list || !fix_historyKK) return false;
-  if (host_copy_step != update->ntimestep || host_copy_build != neighbor->ncalls) {
+  if (!host_copy_current) {
     auto *k_list = static_cast<NeighListKokkos<DeviceType> *>(list);
     h_neighbors = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), k_list->d_neighbors);
     h_numneigh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), k_list->d_numneigh);
     fix_historyKK->k_firstvalue.sync_host();
     if (fix_orientKK) fix_orientKK->sync_host();
-    host_copy_step = update->ntimestep;
-    host_copy_build = neighbor->ncalls;
+    host_copy_current = true;
   }
   static_assert(std::is_same_v<typename DAT::tdual_float_2d::array_layout, Kokkos::LayoutRight>,
                 "a contact's history doubles are contiguous");
@@ -140,6 +139,7 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::compute(int efla
 {
   ev_init(eflag_in, vflag_in, 0);
   if (eflag_atom || vflag_atom) error->all(FLERR, "Pair style dust/jkr/kk has no per-atom energy or virial yet");
+  host_copy_current = false;    // single()'s host copies
   if (eflag_either) eng_tangential[0] = eng_tangential[1] = eng_tangential[2] = 0.0;
   atomKK->sync(execution_space, datamask_read);
   atomKK->modified(execution_space, datamask_modify);

@@ -76,11 +76,13 @@ template <class DeviceType> class PairDustJKRKokkos : public PairDustJKR, public
   FixNeighHistoryKokkos<DeviceType> *fix_historyKK;
   FixDustOrientKokkos<DeviceType> *fix_orientKK;
   int neighflag;
-  // single() runs on the host (compute pair/local): host copies of the device list, refreshed once per step and
-  // neighbor list build, with the history and the orientations synchronized at the same time
+  // single() runs on the host (compute pair/local): host copies of the device list, made at the first call after
+  // each compute() (every step and every setup), with the history and the orientations synchronized at the same
+  // time.  (Neighbor::ncalls counts decisions, not builds: a key of step and ncalls kept a stale copy over a
+  // setup's re-neighboring at the same step.)
   typename AT::t_neighbors_2d::HostMirror h_neighbors;
   typename AT::t_int_1d::HostMirror h_numneigh;
-  bigint host_copy_step = -1, host_copy_build = -1;
+  bool host_copy_current = false;
 };
 
 }    // namespace LAMMPS_NS
