@@ -435,11 +435,12 @@ KOKKOS_TEST(RestartBothWays)
 }
 
 // 2 MPI ranks (ctest kokkos_np2): clusters drifting through a periodic box cross the rank boundary, so atoms
-// migrate with their contact history, orientations and wall-free state; kk against CPU on the same 2 ranks.
-// 'comm device' makes the kk run use the Kokkos exchange (pack_exchange_kokkos) of the fixes.
-KOKKOS_TEST(MigrationAcrossRanks)
-{
+// migrate with their contact history, orientations and wall-free state; kk against CPU on the same 2 ranks, with
+// the Kokkos communication mode comm ('device': the fixes' Kokkos exchange, pack_exchange_kokkos; 'no': LAMMPS's
+// classic host communication)
 #ifdef DUSTAGG_KOKKOS
+static void migration_check(const char *comm, const std::string &label)
+{
   int nprocs = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
   const double a = 2.0 * ice.r - ice.scales().delta0;
@@ -454,38 +455,31 @@ KOKKOS_TEST(MigrationAcrossRanks)
   // one thread per rank under MPI (a separate process: Kokkos is initialized once per process, with the
   // thread count of the first instance, so a single process keeps the count of the other tests)
   if (nprocs > 1) kk[3] = "1";
-  kk.insert(kk.end(), {"comm", "device"});
+  kk.insert(kk.end(), {"comm", comm});
   const Trace kkt = run_trace(sp, kk);
-  compare(nprocs > 1 ? "migration, 2 ranks" : "migration, 1 rank", cpu, kkt, 1e-6);
+  compare((label + (nprocs > 1 ? ", 2 ranks" : ", 1 rank")).c_str(), cpu, kkt, 1e-6);
   if (nprocs > 1) {
     EXPECT_GT(kkt.migrated, 64) << "most of the 128 atoms change rank";
     EXPECT_EQ(kkt.migrated, cpu.migrated);
   }
+}
+#endif
+
+KOKKOS_TEST(MigrationAcrossRanks)
+{
+#ifdef DUSTAGG_KOKKOS
+  migration_check("device", "migration");
 #endif
 }
 
-// the same with LAMMPS's classic (host) communication, as GPU runs on several ranks without GPU-aware MPI use it:
-// fix dust/orient/kk's host forward communication then carries quaternions and omega (on a GPU the classic atom
-// communication leaves the ghosts' omega stale on the device; with OpenMP host and device share memory, so this
-// checks the host path's packing, not that staleness)
+// the classic communication, as GPU runs on several ranks without GPU-aware MPI use it: fix dust/orient/kk's host
+// forward communication then carries quaternions and omega (on a GPU the classic atom communication leaves the
+// ghosts' omega stale on the device; with OpenMP host and device share memory, so this checks the host path's
+// packing, not that staleness)
 KOKKOS_TEST(MigrationClassicComm)
 {
 #ifdef DUSTAGG_KOKKOS
-  int nprocs = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  const double a = 2.0 * ice.r - ice.scales().delta0;
-  const int nsteps = 3000;
-  const double drift = 0.5 * 4.4 * 6 * a / (nsteps * ice.period() / 100.0);
-  Spec sp{clusters(4, "off", "p p p", drift)};
-  sp.after = nsteps;
-  sp.extra = {"count(all)"};
-  const Trace cpu = run_trace(sp, {});
-  std::vector<const char *> kk = KK;
-  if (nprocs > 1) kk[3] = "1";
-  kk.insert(kk.end(), {"comm", "no"});
-  const Trace kkt = run_trace(sp, kk);
-  compare(nprocs > 1 ? "classic comm, 2 ranks" : "classic comm, 1 rank", cpu, kkt, 1e-6);
-  if (nprocs > 1) EXPECT_EQ(kkt.migrated, cpu.migrated);
+  migration_check("no", "classic comm");
 #endif
 }
 
