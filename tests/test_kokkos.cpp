@@ -332,11 +332,13 @@ KOKKOS_TEST(PairLocalSeesStretchedContacts)
 #ifdef DUSTAGG_KOKKOS
   int nprocs = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  // known issue (kokkos/README.md): on 2 ranks, one monomer per rank, one of the 40 samples reads no contact
-  if (nprocs > 1) GTEST_SKIP() << "known issue on several ranks: single() of dust/jkr/kk misses one sample";
+  // on several ranks the monomers change rank in a run's setup, and LAMMPS 4Feb2025's NeighborKokkos does not mark
+  // compute pair/local's occasional list stale at that re-neighboring (kokkos/README.md, known issues): there the
+  // scene re-neighbors every step, which rebuilds the occasional list before each sample
   const double dt = ice.period() / 100.0;
   auto scene = two_monomer_setup(ice.r, ice.rho, -ice.scales().delta0, -0.98 * ice.v_stick(), dt, "dust/jkr",
                                  "ice_wada2007", "off");
+  if (nprocs > 1) scene.push_back("neigh_modify delay 0 every 1 check no");
   scene.insert(scene.end(), {"set atom 1 omega 0 2e7 3e7", "set atom 2 omega 0 -1e7 0",
                              "compute pl all pair/local p1 p2 p3 p4 p5 p6 p7",
                              "compute pls all reduce sum c_pl[1] c_pl[2] c_pl[3] c_pl[4] c_pl[5] c_pl[6] c_pl[7] inputs local"});
