@@ -108,6 +108,9 @@ for mode, n in modes:
             t0 = time.time()
             p = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True)
             wall = time.time() - t0
+        # the LAMMPS screen output of every run (warnings such as the switch to classic communication)
+        with open(os.path.join(args.out, f"log_{mode}_{K}.txt"), "w") as f:
+            f.write(" ".join(cmd) + "\n" + p.stdout + "\n--- stderr ---\n" + p.stderr)
         if p.returncode != 0:
             print(f"FAILED {mode} K={K}:\n{p.stdout[-2000:]}\n{p.stderr[-1000:]}", flush=True)
             continue
