@@ -162,17 +162,15 @@ template <class DeviceType> void FixDustOrientKokkos<DeviceType>::unpack_restart
 // the host packs a stale omega).  The pair needs the ghosts' omega (twisting, correction booking), so on this path
 // the quaternion message carries each atom's current omega as well
 template <class DeviceType>
-int FixDustOrientKokkos<DeviceType>::pack_forward_comm(int n, int *list, double *buf, int, int *)
+int FixDustOrientKokkos<DeviceType>::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
 {
+  // the base class's message (4 per atom), then the atoms' omega (3 per atom)
   k_quat.sync_host();
   atomKK->sync(Host, OMEGA_MASK);
+  int m = FixDustOrient::pack_forward_comm(n, list, buf, pbc_flag, pbc);
   double **omega = atom->omega;
-  int m = 0;
-  for (int i = 0; i < n; ++i) {
-    const int j = list[i];
-    for (int k = 0; k < 4; ++k) buf[m++] = quat[j][k];
-    for (int k = 0; k < 3; ++k) buf[m++] = omega[j][k];
-  }
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) buf[m++] = omega[list[i]][k];
   return m;
 }
 
@@ -180,12 +178,11 @@ template <class DeviceType> void FixDustOrientKokkos<DeviceType>::unpack_forward
 {
   k_quat.sync_host();
   atomKK->sync(Host, OMEGA_MASK);
+  FixDustOrient::unpack_forward_comm(n, first, buf);
   double **omega = atom->omega;
-  int m = 0;
-  for (int i = first; i < first + n; ++i) {
-    for (int k = 0; k < 4; ++k) quat[i][k] = buf[m++];
+  int m = 4 * n;
+  for (int i = first; i < first + n; ++i)
     for (int k = 0; k < 3; ++k) omega[i][k] = buf[m++];
-  }
   k_quat.modify_host();
   atomKK->modified(Host, OMEGA_MASK);
 }

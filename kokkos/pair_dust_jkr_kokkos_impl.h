@@ -163,7 +163,7 @@ template <class DeviceType, class Normal, class Damping, int CH, int NEIGHFLAG, 
 // steps without energy or virial: one parallel_for, one thread per atom, each adding its book to the device book
 // atomically where nonzero (creations, breaks, corrections, damping).  Kokkos' CUDA range reduce caps its grid at
 // block-size blocks (256 x 256 threads, ~5 atoms per thread at 3e5 monomers) and needed a second launch to add
-// the sum to the book; this is 12-14 % faster per step on an H100 (kokkos/README.md)
+// the sum to the book; this is 11-15 % faster per step on an H100 (kokkos/README.md)
 template <class F> struct PairBookAtomic {
   typedef typename F::device_type device_type;
   F fu;
