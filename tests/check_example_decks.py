@@ -21,7 +21,9 @@ TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 RULES = [
     ("a path into the checkout's potentials/", re.compile(r"\.\./(\.\./)?potentials")),
-    ("a script of another example", re.compile(r"\$HERE/\.\./(?!\.\./potentials)|\.\./[A-Za-z_]+/(run\.sh|in\.[A-Za-z_]+|plot\.py)")),
+    # examples/common (preamble.sh, dustagg_examples.py) is the examples' shared code, not another example
+    ("a script of another example",
+     re.compile(r"\$HERE/\.\./(?!\.\./potentials|common/)|\.\./(?!common/)[A-Za-z_]+/(run\.sh|in\.[A-Za-z_]+|plot\.py)")),
     ("a matfile variable (use pair_coeff * * dustagg.materials and LAMMPS_POTENTIALS)",
      re.compile(r"^\s*variable\s+matfile\b")),
     ("a material constant E, nu or gamma repeated in a variable",
@@ -69,6 +71,7 @@ def main():
         if not RULES[k][1].search(line):
             sys.exit(f"check_example_decks: rule '{RULES[k][0]}' no longer catches: {line}")
     for line in ("variable        Fc       equal $(c_S[1][5])", "pair_coeff      * * dustagg.materials ice_wada2007",
+                 '. "$HERE/../common/preamble.sh"',
                  "variable        E         index 0    # filled in by run.sh from the material file"):
         if any(rx.search(line) for _, rx in RULES):
             sys.exit(f"check_example_decks: a rule catches the allowed line: {line}")

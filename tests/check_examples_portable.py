@@ -3,8 +3,9 @@
 # Copyright (c) 2026 the DUSTAGG developers (LICENSE)
 """Examples run when their folder is copied anywhere (ctest examples_portable).
 
-Copies examples/two_monomers and examples/cluster_at_rest into a fresh folder under the system's temporary
-directory (outside the repository, so no relative path into the checkout resolves), and runs each run.sh there with
+Copies examples/two_monomers and examples/cluster_at_rest, with the examples' shared examples/common next to them,
+into a fresh folder under the system's temporary directory (outside the repository, so no relative path into the
+checkout resolves), and runs each run.sh there with
 an environment that holds only PATH, HOME, LMP, PYTHON, LAMMPS_PLUGIN_PATH and LAMMPS_POTENTIALS: the plugin must be
 autoloaded from LAMMPS_PLUGIN_PATH and the material file found through LAMMPS_POTENTIALS. Checks the outcomes
 of short runs (two monomers stick at 0.97 v_s and separate at 2 v_s within 10 normal periods; the cluster keeps its
@@ -24,6 +25,8 @@ TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def run(example, scratch, env, extra):
+    if not os.path.isdir(os.path.join(scratch, "common")):    # what every run.sh sources (../common/preamble.sh)
+        shutil.copytree(os.path.join(TOP, "examples", "common"), os.path.join(scratch, "common"))
     here = os.path.join(scratch, example)
     shutil.copytree(os.path.join(TOP, "examples", example), here)
     shutil.rmtree(os.path.join(here, "results"), ignore_errors=True)    # the committed results are not inputs

@@ -5,24 +5,13 @@
 #   LMP=/path/to/lmp [PLUGIN=/path/to/dustaggplugin.so] [METHOD=bam1] [N=500] [SPEEDS="2 5"] [B=0.0] [TCROSS=1.5] [OUT=./out]
 #   [NP=2 (MPI ranks)] [PYTHON=/usr/bin/python3] bash run.sh
 set -euo pipefail
-: "${LMP:?set LMP to the LAMMPS executable}"
 HERE=$(cd "$(dirname "$0")" && pwd)
-OUT=${OUT:-./out}; METHOD=${METHOD:-bam1}; N=${N:-500}; SPEEDS=${SPEEDS:-"2.0 5.0"}; TCROSS=${TCROSS:-1.5}; B=${B:-0.0}; NP=${NP:-1}
-PY=${PYTHON:-/usr/bin/python3}
-# The plugin: LAMMPS_PLUGIN_PATH (LAMMPS loads dustaggplugin.so from there at start-up), or PLUGIN=/path/to/it.
-# The material file: LAMMPS_POTENTIALS, the folder holding dustagg.materials (pair dust/jkr looks there).
-plugvar=()
-if [ -n "${PLUGIN:-}" ]; then
-  [ -f "$PLUGIN" ] || { echo "run.sh: plugin $PLUGIN not found" >&2; exit 1; }
-  plugvar=(-var plugin "$(cd "$(dirname "$PLUGIN")" && pwd)/$(basename "$PLUGIN")")
-else
-  [ -n "${LAMMPS_PLUGIN_PATH:-}" ] || { echo "run.sh: set LAMMPS_PLUGIN_PATH to the folder holding dustaggplugin.so (or PLUGIN to its path)" >&2; exit 1; }
-fi
-[ -f "${LAMMPS_POTENTIALS:-}/dustagg.materials" ] || { echo "run.sh: set LAMMPS_POTENTIALS to the folder holding dustagg.materials (potentials/ of DUSTAGG)" >&2; exit 1; }
-mkdir -p "$OUT"; OUT=$(cd "$OUT" && pwd)
+. "$HERE/../common/preamble.sh"    # LMP, OUT, PY and the dustagg_* functions
+METHOD=${METHOD:-bam1}; N=${N:-500}; SPEEDS=${SPEEDS:-"2.0 5.0"}; TCROSS=${TCROSS:-1.5}; B=${B:-0.0}; NP=${NP:-1}
+dustagg_plugin_var
 run=($LMP)
 [ "$NP" -gt 1 ] && run=(mpirun --oversubscribe $( [ "$(id -u)" = 0 ] && echo --allow-run-as-root ) -np "$NP" $LMP)
-cd "$OUT"
+dustagg_outdir
 rm -f outcome.csv
 for v in $SPEEDS; do
   p="${METHOD}_N${N}_v${v}_b${B}"

@@ -15,26 +15,13 @@
 set -euo pipefail
 
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-: "${LMP:?set LMP to the LAMMPS executable}"
-OUT=${OUT:-./out}
-PY=${PYTHON:-/usr/bin/python3}
+. "$HERE/../common/preamble.sh"    # LMP, OUT, PY and the dustagg_* functions
 NSTEPS=${NSTEPS:-100000}
 NAMES=(rest breathing)
 VBREATH=(0.0 0.5)
 
-# The plugin: LAMMPS_PLUGIN_PATH (LAMMPS loads dustaggplugin.so from there at start-up), or PLUGIN=/path/to/it.
-# The material file: LAMMPS_POTENTIALS, the folder holding dustagg.materials (pair dust/jkr looks there).
-plugvar=()
-if [ -n "${PLUGIN:-}" ]; then
-  [ -f "$PLUGIN" ] || { echo "run.sh: plugin $PLUGIN not found" >&2; exit 1; }
-  plugvar=(-var plugin "$(cd "$(dirname "$PLUGIN")" && pwd)/$(basename "$PLUGIN")")
-else
-  [ -n "${LAMMPS_PLUGIN_PATH:-}" ] || { echo "run.sh: set LAMMPS_PLUGIN_PATH to the folder holding dustaggplugin.so (or PLUGIN to its path)" >&2; exit 1; }
-fi
-[ -f "${LAMMPS_POTENTIALS:-}/dustagg.materials" ] || { echo "run.sh: set LAMMPS_POTENTIALS to the folder holding dustagg.materials (potentials/ of DUSTAGG)" >&2; exit 1; }
-mkdir -p "$OUT"
-OUT=$(cd "$OUT" && pwd)
-cd "$OUT"
+dustagg_plugin_var
+dustagg_outdir
 rm -f outcome.txt
 
 series=()
@@ -44,23 +31,11 @@ for k in "${!NAMES[@]}"; do
   rm -f "$ts"
   cmd=($LMP -in "$HERE/in.cluster" -log "log.${name}.lammps" "${plugvar[@]}" -var nsteps "$NSTEPS"
        -var vbreath "${VBREATH[$k]}" -var tsfile "$ts")
-  echo "run.sh: (cd $OUT && ${cmd[*]})"
-  t0=$(date +%s.%N)
-  if ! "${cmd[@]}"; then
-    echo "run.sh: LAMMPS failed for run '$name'; see $OUT/log.${name}.lammps" >&2
-    tail -n 20 "log.${name}.lammps" >&2 || true
-    exit 1
-  fi
-  t1=$(date +%s.%N)
-  line=$(grep -h '^OUTCOME:' "log.${name}.lammps" | tail -n 1)
-  [ -n "$line" ] || { echo "run.sh: no OUTCOME line in log.${name}.lammps" >&2; exit 1; }
-  echo "[$name, vbreath ${VBREATH[$k]} m/s] $line" >> outcome.txt
-  awk -v n="$name" -v a="$t0" -v b="$t1" 'BEGIN { printf "run.sh: run %s done in %.2f s\n", n, b - a }'
+  dustagg_run_outcome "run $name" "log.${name}.lammps" "${cmd[@]}"
+  echo "[$name, vbreath ${VBREATH[$k]} m/s] $OUTCOME_LINE" >> outcome.txt
   series+=("$name=$ts")
 done
 
-echo "---- $OUT/outcome.txt ----"
-cat outcome.txt
-echo "--------------------------"
+dustagg_show_outcome
 "$PY" "$HERE/plot.py" --png cluster.png --csv cluster.csv "${series[@]}"
 echo "run.sh: results in $OUT (outcome.txt, cluster.png, cluster.csv, log.*.lammps, cluster_*.dat)"

@@ -7,29 +7,17 @@
 #   LMP=/path/to/lmp [PLUGIN=/path/to/dustaggplugin.so] [SPEEDS="5 30"] [METHOD=bpca] [N=100] [TCROSS=2]
 #   [OUT=./out] [PYTHON=/usr/bin/python3] bash run.sh
 set -euo pipefail
-: "${LMP:?set LMP to the LAMMPS executable}"
 HERE=$(cd "$(dirname "$0")" && pwd)
-OUT=${OUT:-./out}
+. "$HERE/../common/preamble.sh"    # LMP, OUT, PY and the dustagg_* functions
 SPEEDS=${SPEEDS:-"5.0 30.0"}; METHOD=${METHOD:-bpca}; N=${N:-100}; TCROSS=${TCROSS:-2.0}
-PY=${PYTHON:-/usr/bin/python3}
 MATERIAL=ice_wada2007
-# The plugin: LAMMPS_PLUGIN_PATH (LAMMPS loads dustaggplugin.so from there at start-up), or PLUGIN=/path/to/it.
-# The material file: LAMMPS_POTENTIALS, the folder holding dustagg.materials (pair dust/jkr looks there).
-plugvar=()
-if [ -n "${PLUGIN:-}" ]; then
-  [ -f "$PLUGIN" ] || { echo "run.sh: plugin $PLUGIN not found" >&2; exit 1; }
-  plugvar=(-var plugin "$(cd "$(dirname "$PLUGIN")" && pwd)/$(basename "$PLUGIN")")
-else
-  [ -n "${LAMMPS_PLUGIN_PATH:-}" ] || { echo "run.sh: set LAMMPS_PLUGIN_PATH to the folder holding dustaggplugin.so (or PLUGIN to its path)" >&2; exit 1; }
-fi
-[ -f "${LAMMPS_POTENTIALS:-}/dustagg.materials" ] || { echo "run.sh: set LAMMPS_POTENTIALS to the folder holding dustagg.materials (potentials/ of DUSTAGG)" >&2; exit 1; }
+dustagg_plugin_var
 # pair granular takes E, nu and gamma as numbers: read from the material file, not repeated here
 mat() { awk -v m="$MATERIAL" -v k="$1" '$1 == "material" { on = ($2 == m) } on && $1 == k { print $2; exit }' \
           "$LAMMPS_POTENTIALS/dustagg.materials"; }
 E=$(mat E); NU=$(mat nu); GAM=$(mat gamma)
 [ -n "$E" ] && [ -n "$NU" ] && [ -n "$GAM" ] || { echo "run.sh: $MATERIAL lacks E, nu or gamma in dustagg.materials" >&2; exit 1; }
-mkdir -p "$OUT"; OUT=$(cd "$OUT" && pwd)
-cd "$OUT"
+dustagg_outdir
 : > outcome.txt
 for v in $SPEEDS; do
   for s in dust granular; do

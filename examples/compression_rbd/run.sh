@@ -12,10 +12,10 @@
 # The plugin is loaded from LAMMPS_PLUGIN_PATH (set here to the folder of PLUGIN), the material file from
 # LAMMPS_POTENTIALS (the folder holding dustagg.materials). LMP may be "mpirun -np 4 lmp".
 set -euo pipefail
-: "${LMP:?set LMP to the LAMMPS executable}"
-: "${PLUGIN:?set PLUGIN to the path of dustaggplugin.so}"
 HERE=$(cd "$(dirname "$0")" && pwd)
-OUT=${OUT:-./out}; PY=${PYTHON:-/usr/bin/python3}; NICE=${NICE:-10}
+. "$HERE/../common/preamble.sh"    # LMP, OUT, PY and the dustagg_* functions
+: "${PLUGIN:?set PLUGIN to the path of dustaggplugin.so}"
+NICE=${NICE:-10}
 MODES=${MODES:-"uni omni periodic"}; SPEEDS=${SPEEDS:-"0.1 0.5 2"}; L=${L:-20}; PHIEND=${PHIEND:-0.45}
 BASE=${BASE:-20}
 DIAG=${DIAG:-"2:0.01"}    # SPEED:WALLSLIDE, or "none"
@@ -26,9 +26,8 @@ lmp() {    # name, then -var pairs
          "-var phiend $PHIEND $*"
     return
   fi
-  nice -n "$NICE" $LMP -in "$HERE/in.compress_rbd" -log "log.$name.lammps" -nocite -var L "$L" -var base "$BASE" \
-       -var phiend "$PHIEND" -var out "$name" "$@"
-  grep '^RESULT' "log.$name.lammps" | sed "s/^/$name /" | tee -a results.txt
+  dustagg_run_result "$name" "$HERE/in.compress_rbd" -var L "$L" -var base "$BASE" -var phiend "$PHIEND" \
+       -var out "$name" "$@"
 }
 if [ "${DRY_RUN:-0}" = 1 ]; then
   echo "compression_rbd: cake L = $L r0 (about $(( 300 * L * L * L / 8000 )) monomers: 300 (L/20)^3)," \
@@ -37,11 +36,8 @@ if [ "${DRY_RUN:-0}" = 1 ]; then
   [ "$DIAG" = none ] || lmp diag -var mode omni -var vwall "${DIAG%%:*}" -var wallslide "${DIAG##*:}"
   exit 0
 fi
-[ -n "${LAMMPS_POTENTIALS:-}" ] || { echo "run.sh: set LAMMPS_POTENTIALS to the folder holding dustagg.materials" >&2; exit 1; }
-[ -f "$PLUGIN" ] || { echo "run.sh: plugin $PLUGIN not found" >&2; exit 1; }
-export LAMMPS_PLUGIN_PATH=$(cd "$(dirname "$PLUGIN")" && pwd)
-mkdir -p "$OUT"; OUT=$(cd "$OUT" && pwd)
-cd "$OUT"
+dustagg_plugin_path
+dustagg_outdir
 : > results.txt
 for m in $MODES; do
   for v in $SPEEDS; do lmp "${m}_v${v}" -var mode "$m" -var vwall "$v"; done

@@ -8,22 +8,16 @@
 # The plugin is loaded from LAMMPS_PLUGIN_PATH (set here to the folder of PLUGIN), the material file from
 # LAMMPS_POTENTIALS (the folder holding dustagg.materials). LMP may be "mpirun -np 4 lmp".
 set -euo pipefail
-: "${LMP:?set LMP to the LAMMPS executable}"
-: "${PLUGIN:?set PLUGIN to the path of dustaggplugin.so}"
 HERE=$(cd "$(dirname "$0")" && pwd)
-OUT=${OUT:-./out}; PY=${PYTHON:-/usr/bin/python3}; NICE=${NICE:-10}
+. "$HERE/../common/preamble.sh"    # LMP, OUT, PY and the dustagg_* functions
 SPEEDS=${SPEEDS:-"0.25 0.5 1"}; L=${L:-24}; H=${H:-20}; RS=${RS:-6}
-[ -n "${LAMMPS_POTENTIALS:-}" ] || { echo "run.sh: set LAMMPS_POTENTIALS to the folder holding dustagg.materials" >&2; exit 1; }
-[ -f "$PLUGIN" ] || { echo "run.sh: plugin $PLUGIN not found" >&2; exit 1; }
-export LAMMPS_PLUGIN_PATH=$(cd "$(dirname "$PLUGIN")" && pwd)
-mkdir -p "$OUT"; OUT=$(cd "$OUT" && pwd)
-cd "$OUT"
+dustagg_plugin_path
+dustagg_outdir
 : > results.txt
 for v in $SPEEDS; do
   name="v${v}"
-  nice -n "$NICE" $LMP -in "$HERE/in.impact_rbd" -log "log.$name.lammps" -nocite -var vimp "$v" -var L "$L" \
-       -var H "$H" -var Rs "$RS" -var out "$name"
-  grep '^RESULT' "log.$name.lammps" | sed "s/^/$name /" | tee -a results.txt
+  dustagg_run_result "$name" "$HERE/in.impact_rbd" -var vimp "$v" -var L "$L" -var H "$H" -var Rs "$RS" \
+       -var out "$name"
 done
 "$PY" "$HERE/plot.py" "$OUT" --speeds "$SPEEDS" ${PNG:+--png "$PNG"} ${ROWS:+--rows "$ROWS"}
 echo "run.sh: results in $OUT (impact.csv, impact_summary.csv, impact.png, *.dat, log.*.lammps)"

@@ -6,24 +6,13 @@
 #   LMP=/path/to/lmp [PLUGIN=/path/to/dustaggplugin.so] [VFACTORS="0.5 ... 20"] [DAMPINGS="none viscoelastic"]
 #   [MATERIAL=silicate_seizinger2012 R=0.6e-6 RHO=2650] [NDT=0.25] [OUT=./out] [PYTHON=/usr/bin/python3] bash run.sh
 set -euo pipefail
-: "${LMP:?set LMP to the LAMMPS executable}"
 HERE=$(cd "$(dirname "$0")" && pwd)
-OUT=${OUT:-./out}; PY=${PYTHON:-/usr/bin/python3}
+. "$HERE/../common/preamble.sh"    # LMP, OUT, PY and the dustagg_* functions
 VFACTORS=${VFACTORS:-"0.5 0.8 0.95 1.05 1.1 1.2 1.5 2 3 5 8 12 20"}
 DAMPINGS=${DAMPINGS:-"none viscoelastic"}
 MATERIAL=${MATERIAL:-silicate_seizinger2012}; R=${R:-0.6e-6}; RHO=${RHO:-2650.0}; NDT=${NDT:-0.25}
-# The plugin: LAMMPS_PLUGIN_PATH (LAMMPS loads dustaggplugin.so from there at start-up), or PLUGIN=/path/to/it.
-# The material file: LAMMPS_POTENTIALS, the folder holding dustagg.materials (pair dust/jkr looks there).
-plugvar=()
-if [ -n "${PLUGIN:-}" ]; then
-  [ -f "$PLUGIN" ] || { echo "run.sh: plugin $PLUGIN not found" >&2; exit 1; }
-  plugvar=(-var plugin "$(cd "$(dirname "$PLUGIN")" && pwd)/$(basename "$PLUGIN")")
-else
-  [ -n "${LAMMPS_PLUGIN_PATH:-}" ] || { echo "run.sh: set LAMMPS_PLUGIN_PATH to the folder holding dustaggplugin.so (or PLUGIN to its path)" >&2; exit 1; }
-fi
-[ -f "${LAMMPS_POTENTIALS:-}/dustagg.materials" ] || { echo "run.sh: set LAMMPS_POTENTIALS to the folder holding dustagg.materials (potentials/ of DUSTAGG)" >&2; exit 1; }
-mkdir -p "$OUT"; OUT=$(cd "$OUT" && pwd)
-cd "$OUT"
+dustagg_plugin_var
+dustagg_outdir
 : > results.txt
 for d in $DAMPINGS; do
   for vf in $VFACTORS; do

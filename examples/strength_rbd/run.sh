@@ -9,22 +9,16 @@
 # LAMMPS_PLUGIN_PATH (set here to the folder of PLUGIN), the material file from LAMMPS_POTENTIALS (the
 # folder holding dustagg.materials).
 set -euo pipefail
-: "${LMP:?set LMP to the LAMMPS executable}"
-: "${PLUGIN:?set PLUGIN to the path of dustaggplugin.so}"
 HERE=$(cd "$(dirname "$0")" && pwd)
-OUT=${OUT:-./out}; PY=${PYTHON:-/usr/bin/python3}; NICE=${NICE:-10}
+. "$HERE/../common/preamble.sh"    # LMP, OUT, PY and the dustagg_* functions
 CASES=${CASES:-"tensile:0 tensile:0.3 shear:0"}; L=${L:-16}; STRAIN=${STRAIN:-0.8}
-[ -n "${LAMMPS_POTENTIALS:-}" ] || { echo "run.sh: set LAMMPS_POTENTIALS to the folder holding dustagg.materials" >&2; exit 1; }
-[ -f "$PLUGIN" ] || { echo "run.sh: plugin $PLUGIN not found" >&2; exit 1; }
-export LAMMPS_PLUGIN_PATH=$(cd "$(dirname "$PLUGIN")" && pwd)
-mkdir -p "$OUT"; OUT=$(cd "$OUT" && pwd)
-cd "$OUT"
+dustagg_plugin_path
+dustagg_outdir
 : > results.txt
 for c in $CASES; do
   t=${c%%:*}; p=${c##*:}; name="${t}_phi${p}"
-  nice -n "$NICE" $LMP -in "$HERE/in.strength_rbd" -log "log.$name.lammps" -nocite -var test "$t" -var phi "$p" \
-       -var L "$L" -var strain "$STRAIN" -var out "$name"
-  grep '^RESULT' "log.$name.lammps" | sed "s/^/$name /" | tee -a results.txt
+  dustagg_run_result "$name" "$HERE/in.strength_rbd" -var test "$t" -var phi "$p" -var L "$L" \
+       -var strain "$STRAIN" -var out "$name"
 done
 "$PY" "$HERE/plot.py" "$OUT" --cases "$CASES" ${PNG:+--png "$PNG"} ${ROWS:+--rows "$ROWS"}
 echo "run.sh: results in $OUT (strength.csv, strength.png, *.dat, log.*.lammps)"
