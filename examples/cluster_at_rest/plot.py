@@ -18,31 +18,20 @@ All time series go to one CSV.
 """
 import argparse
 import csv
+import os
 import sys
 
-import matplotlib
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import dustagg_examples as dx  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = dx.pyplot()
 
 COLUMNS = ["step", "time", "ncontact", "max_displacement", "E_kin", "U_N", "E_break", "E_create", "E_damp",
            "E_total"]
 
 
 def read_series(path):
-    meta, rows = {}, []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("# cluster_at_rest"):
-                words = line.split()[2:]
-                meta = {k: float(v) for k, v in zip(words[0::2], words[1::2])}
-            elif line.startswith("#") or not line.strip():
-                continue
-            else:
-                rows.append([float(x) for x in line.split()])
-    if not meta or not rows:
-        sys.exit(f"plot.py: {path} is not an in.cluster time series (header or data missing)")
-    return meta, {name: [r[k] for r in rows] for k, name in enumerate(COLUMNS)}
+    return dx.read_series(path, "cluster_at_rest", COLUMNS, "an in.cluster")
 
 
 def main():

@@ -21,18 +21,16 @@ row per type and impact parameter (mean, lowest and highest fragmentation veloci
 """
 import argparse
 import csv
-import importlib.util
 import math
 import os
-import re
-import shlex
 import subprocess
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import dustagg_examples as dx  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-TOP = os.path.dirname(os.path.dirname(HERE))
 DECK = os.path.join(HERE, "in.collision_map")
 
 # Wada et al. 2009 (ApJ 702, 1490): critical velocity for growth of silicate aggregates of r0 = 0.1 um monomers,
@@ -42,51 +40,11 @@ WADA2009_SILICATE = (5.0, 6.0)
 WADA2009_MATERIAL, WADA2009_R = "quartz_wada2007", 1.0e-7
 
 
-def load_classify():
-    """classify() and read_dump() of examples/aggregate_collision/plot.py (one definition of the outcome classes)."""
-    path = os.path.join(HERE, "..", "aggregate_collision", "plot.py")
-    spec = importlib.util.spec_from_file_location("aggregate_collision_plot", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod.classify, mod.read_dump
-
-
-def setup_env():
-    env = dict(os.environ)
-    if not env.get("LAMMPS_POTENTIALS") and os.path.isfile(os.path.join(TOP, "potentials", "dustagg.materials")):
-        env["LAMMPS_POTENTIALS"] = os.path.join(TOP, "potentials")
-    if not env.get("LAMMPS_PLUGIN_PATH") and env.get("PLUGIN"):
-        env["LAMMPS_PLUGIN_PATH"] = os.path.dirname(os.path.abspath(env["PLUGIN"]))
-    for k in ("LAMMPS_POTENTIALS", "LAMMPS_PLUGIN_PATH"):
-        if not env.get(k):
-            sys.exit(f"run.py: set {k} (see README.md)")
-    return env
-
-
 def lammps(args, env, cwd, log, np_=1):
-    cmd = shlex.split(os.environ.get("LMP", "lmp"))
-    if np_ > 1:
-        root = ["--allow-run-as-root"] if os.geteuid() == 0 else []
-        cmd = ["mpirun", "--oversubscribe"] + root + ["-np", str(np_)] + cmd
-    cmd += ["-in", DECK, "-log", log, "-screen", "none"]
-    for k, v in args.items():
-        cmd += ["-var", k, str(v)]
-    t0 = time.time()
-    p = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
-    text = open(os.path.join(cwd, log)).read() if os.path.exists(os.path.join(cwd, log)) else ""
-    if p.returncode != 0:
-        err = [l for l in (text + p.stdout + p.stderr).splitlines() if "ERROR" in l]
-        raise RuntimeError(f"LAMMPS failed ({' '.join(cmd)}): {err[-1] if err else p.stderr[-500:]}")
-    return text, time.time() - t0
+    return dx.lammps(DECK, args, env, cwd, log, np_)
 
 
-def parse(text, tag):
-    """Key-value pairs of the last line starting with TAG: ('key value key value ...')."""
-    lines = [l for l in text.splitlines() if l.startswith(tag + ":")]
-    if not lines:
-        raise RuntimeError(f"no {tag}: line in the LAMMPS log")
-    tok = lines[-1].split(":", 1)[1].split()
-    return {tok[k]: tok[k + 1] for k in range(0, len(tok) - 1, 2)}
+parse = dx.tagged
 
 
 def build_phi(method, n, seed, extra, env, out):
@@ -128,10 +86,11 @@ def main():
         a.N = 2000
         a.speeds = "1 1.5 2 3 4.5 6.5 9.5 14 20"
         a.b = "0 0.3 0.5 0.7"
-    env = setup_env()
+    env = dx.lammps_env()
     os.makedirs(a.out, exist_ok=True)
     out = os.path.abspath(a.out)
-    classify, read_dump = load_classify()
+    agg = dx.aggregate_collision_plot()    # classify(), read_dump(): one definition of the outcome classes
+    classify, read_dump = agg.classify, agg.read_dump
     methods = a.methods.split(",")
     speeds = [float(v) for v in a.speeds.split()]
     bs = [float(b) for b in a.b.split()]
@@ -186,14 +145,8 @@ def main():
               f"({wall:.0f} s, {time.time() - t_start:.0f} s so far)", flush=True)
         return row
 
-    with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as ex:
-        rows = list(ex.map(one, jobs))
-    keys = list(rows[0].keys())
-    with open(os.path.join(out, "collision_map.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys)
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: (f"{r[k]:.6g}" if isinstance(r[k], float) else r[k]) for k in keys})
+    rows = dx.run_jobs(one, jobs, a.jobs)
+    dx.write_table(os.path.join(out, "collision_map.csv"), rows)
 
     with open(os.path.join(out, "summary.csv"), "w", newline="") as f:
         w = csv.writer(f)

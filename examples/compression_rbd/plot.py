@@ -21,29 +21,19 @@ import argparse
 import csv
 import math
 import os
+import sys
 
-PM, DELTA, PHI1, PHI2 = 13.0e3, 0.58, 0.12, 0.58    # Guettler et al. 2009 / Geretshauser et al. 2010
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import dustagg_examples as dx  # noqa: E402
+
+guettler = dx.guettler                              # Guettler et al. 2009 / Geretshauser et al. 2010
 PHI_MAX = 0.74                                      # Tatsuuma et al. 2023
 FACTOR = 3.0    # tolerance on a pressure: a factor 3 either way (one small cake, one seed; the lab fit scatters)
 PHI_CHECK = (0.25, 0.30)
 
 
-def guettler(phi):
-    return PM * ((PHI2 - PHI1) / (PHI2 - phi) - 1.0) ** (DELTA * math.log(10.0)) if PHI1 < phi < PHI2 else float("nan")
-
-
 def tatsuuma(phi, eroll, r0):
     return eroll / r0 ** 3 * (1.0 / phi - 1.0 / PHI_MAX) ** -3
-
-
-def results(path):
-    out = {}
-    for line in open(path):
-        w = line.split()
-        if w and w[0] == "RESULT:":
-            d = dict(zip(w[1::2], w[2::2]))
-            out.update(d)
-    return out
 
 
 def read_dat(path):
@@ -81,7 +71,7 @@ def main():
         for v in speeds:
             name = f"{m}_v{v}"
             data[(m, v)] = read_dat(os.path.join(a.out, name + ".dat"))
-            info[(m, v)] = results(os.path.join(a.out, f"log.{name}.lammps"))
+            info[(m, v)] = dx.results(os.path.join(a.out, f"log.{name}.lammps"))
     diag = None
     if a.diag != "none" and "omni" in modes:
         dv, dws = a.diag.split(":")
@@ -97,9 +87,7 @@ def main():
                 w.writerow([m, v, r["step"], r["time"], r["phi"], r["p"], r["contacts"], r["E_roll"], r["E_slide"],
                             r["E_twist"], r["p_floor"], r["p_lateral"]])
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = dx.pyplot()
     fig, axs = plt.subplots(1, len(modes), figsize=(6.0 * len(modes), 4.6), squeeze=False)
     for ax, m in zip(axs[0], modes):
         i0 = info[(m, speeds[0])]
@@ -236,11 +224,7 @@ def main():
             row(f"omni pressure at phi={phi}, wall {diag[0]} m/s, monomer-wall sliding stiffness x {diag[1]} [Pa]",
                 f"{p:.4g}", f"{tatsuuma(phi, eroll, r0):.4g}", "-",
                 "Tatsuuma et al. 2023 (diagnostic: the friction of the side walls)", "INFO")
-    with open(a.rows, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["experiment", "quantity", "measured", "reference", "tolerance", "source", "pass"])
-        w.writerows(rows)
-    print(f"plot.py: wrote {a.rows} ({len(rows)} rows)")
+    dx.write_rows(a.rows, rows)
 
 
 if __name__ == "__main__":

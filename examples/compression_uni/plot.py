@@ -15,90 +15,19 @@ For orientation only, the static-compression fit of Guettler et al. 2009 (ApJ 70
 phi1 = 0.12, phi2 = 0.58, measured on RBD SiO2 cakes (r = 0.76 um) pressed slowly by a piston; the sample here is a
 small lattice-derived block compressed at m/s (see README: what not to read into it).
 Usage: plot.py OUTDIR SPEED..."""
-import csv
-import math
 import os
 import sys
 
-LINTHRESH = 1.0e3    # Pa: the symlog axis is linear below 1 kPa, so zero and small tensile pressures stay visible
-
-
-def read(out, speeds):
-    rows = []
-    for v in speeds:
-        with open(os.path.join(out, f"compress_v{v}.dat")) as f:
-            for line in f:
-                if line.startswith("#") or not line.strip():
-                    continue
-                step, phi, p, pb = line.split()
-                rows.append({"vwall": float(v), "step": int(step), "phi": float(phi), "p_top": float(p),
-                             "p_bottom": float(pb)})
-    return rows
-
-
-def transient_end(d):
-    """Index of the first row after the impact transient (rows: one speed, in time order; row 0 is the start):
-    the spike (the first interval with p > 0), then its decay and any intervals out of contact (p <= 0), up to the
-    first interval with p > 0 that the next one does not undercut."""
-    p = [r["p_top"] for r in d]
-    k = 1
-    while k < len(p) and p[k] <= 0.0:
-        k += 1
-    k += 1
-    while k + 1 < len(p) and (p[k] <= 0.0 or p[k + 1] < p[k]):
-        k += 1
-    return min(k, len(p))
-
-
-def guettler(phi, pm=13e3, D=0.58, p1=0.12, p2=0.58):
-    return pm * ((p2 - p1) / (p2 - phi) - 1.0) ** (D * math.log(10.0))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import dustagg_examples as dx  # noqa: E402
 
 
 def main():
     out, speeds = sys.argv[1], sys.argv[2:]
-    rows = read(out, speeds)
-    ends = {}
-    for v in speeds:
-        d = [r for r in rows if r["vwall"] == float(v)]
-        ends[float(v)] = transient_end(d)
-        for k, r in enumerate(d):
-            r["transient"] = int(k < ends[float(v)])
-    with open(os.path.join(out, "compression.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
-
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7.0, 5.0))
-    for c, v in enumerate(speeds):
-        d = [r for r in rows if r["vwall"] == float(v)]
-        e = ends[float(v)]
-        ax.plot([r["phi"] for r in d[:e + 1]], [r["p_top"] for r in d[:e + 1]], ".-", color="0.7", ms=3, lw=0.6)
-        ax.plot([r["phi"] for r in d[e:]], [r["p_top"] for r in d[e:]], ".-", color=f"C{c}", ms=3, lw=0.8,
-                label=f"DUSTAGG, wall {v} m/s")
-        neg = sum(1 for r in d[e:] if r["p_top"] < 0.0)
-        print(f"plot.py: {v} m/s: transient {e} of {len(d)} intervals (to phi = {d[min(e, len(d) - 1)]['phi']:.3f}),"
-              f" {neg} tensile intervals after it, final p = {d[-1]['p_top']:.3e} Pa")
-    ax.plot([], [], ".-", color="0.7", label="impact transient (spike and its decay, wall out of contact)")
     phis = [0.13 + 0.0025 * k for k in range(int((0.56 - 0.13) / 0.0025))]
-    ax.plot(phis, [guettler(p) for p in phis], "k--", lw=1.0,
-            label="static fit, RBD cakes (Güttler 2009 / Geretshauser 2010)")
-    ax.axhline(0.0, color="k", lw=0.5)
-    ax.set_yscale("symlog", linthresh=LINTHRESH, linscale=0.5)
-    pmin = min(r["p_top"] for r in rows)
-    ax.set_ylim(bottom=min(-LINTHRESH, 3.0 * pmin), top=3.0 * max(r["p_top"] for r in rows))
-    ax.set_yticks([t for t in ax.get_yticks() if abs(t) >= LINTHRESH or t == 0.0])
-    ax.set_ylim(bottom=min(-LINTHRESH, 3.0 * pmin), top=3.0 * max(r["p_top"] for r in rows))
-    ax.set_xlabel("filling factor φ (walls' box)")
-    ax.set_ylabel(f"pressure on the moving wall [Pa] (linear within ±{LINTHRESH:g})")
-    ax.set_title("unidirectional compression, SiO2 0.6 µm (Seizinger set), each interval's mean", fontsize=10)
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7, loc="upper left")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "compression.png"), dpi=120)
-    print("plot.py: wrote compression.png and compression.csv")
+    reference = (phis, [dx.guettler(p) for p in phis], "static fit, RBD cakes (Güttler 2009 / Geretshauser 2010)")
+    dx.compression_plot(out, speeds, ["p_top", "p_bottom"], "p_top", "wall", "pressure on the moving wall",
+                        "unidirectional compression, SiO2 0.6 µm (Seizinger set), each interval's mean", reference)
 
 
 if __name__ == "__main__":

@@ -16,21 +16,10 @@ import argparse
 import csv
 import math
 import os
+import sys
 
-PM, DELTA, PHI1, PHI2 = 13.0e3, 0.58, 0.12, 0.58    # Guettler et al. 2009 / Geretshauser et al. 2010
-
-
-def guettler(phi):
-    return PM * ((PHI2 - PHI1) / (PHI2 - phi) - 1.0) ** (DELTA * math.log(10.0))
-
-
-def results(path):
-    out = {}
-    for line in open(path):
-        w = line.split()
-        if w and w[0] == "RESULT:":
-            out.update(dict(zip(w[1::2], w[2::2])))
-    return out
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import dustagg_examples as dx  # noqa: E402
 
 
 def read_dat(path):
@@ -54,7 +43,7 @@ def main():
     runs = []
     for v in speeds:
         name = f"v{v}"
-        info = results(os.path.join(a.out, f"log.{name}.lammps"))
+        info = dx.results(os.path.join(a.out, f"log.{name}.lammps"))
         rows = read_dat(os.path.join(a.out, name + ".dat"))
         dmax = max(r["depth"] for r in rows)
         m, Rs = float(info["msphere"]), float(info["Rs"])
@@ -76,9 +65,7 @@ def main():
             w.writerow([r["v"], f"{r['dmax']:.5e}", f"{r['dmax'] / r['Rs']:.4f}", f"{r['yeff']:.4g}",
                         int(r["stopped"]), r["phi0"], r["N"]])
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = dx.pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.6))
     for r in runs:
         ax[0].plot([s["time"] * 1e6 for s in r["rows"]], [s["depth"] / r["Rs"] for s in r["rows"]], "-", lw=1,
@@ -107,7 +94,7 @@ def main():
     for r in runs:
         rows.append(["impact", f"largest penetration depth at {r['v']:g} m/s [R_s]", f"{r['dmax'] / r['Rs']:.4g}", "-",
                      "-", "run" + ("" if r["stopped"] else " (sphere had not come to rest at tmax)"), "INFO"])
-        ref = guettler(r["phi0"])
+        ref = dx.guettler(r["phi0"])
         rows.append(["impact", f"effective strength m v^2/(2 pi R_s D^2) at {r['v']:g} m/s [Pa]", f"{r['yeff']:.4g}",
                      f"{ref:.4g}", "-", f"Guettler et al. 2009 static fit at phi0={r['phi0']:.3f}", "INFO"])
     inc = all(b["dmax"] > a_["dmax"] for a_, b in zip(runs, runs[1:]))
@@ -117,11 +104,7 @@ def main():
         slope = math.log(runs[-1]["dmax"] / runs[0]["dmax"]) / math.log(runs[-1]["v"] / runs[0]["v"])
         rows.append(["impact", "exponent of largest depth against speed", f"{slope:.3g}", "1", "-",
                      "constant-strength energy balance (a strength growing with compaction gives less)", "INFO"])
-    with open(a.rows, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["experiment", "quantity", "measured", "reference", "tolerance", "source", "pass"])
-        w.writerows(rows)
-    print(f"plot.py: wrote {a.rows} ({len(rows)} rows)")
+    dx.write_rows(a.rows, rows)
 
 
 if __name__ == "__main__":

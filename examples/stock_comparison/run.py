@@ -16,28 +16,20 @@ than r_i + r_j + delta_c (delta_c of compute dust/scales, the break distance of 
 closer, at the pull-off force), and the outcome comes from classify() of examples/aggregate_collision/plot.py.
 """
 import argparse
-import csv
-import importlib.util
 import os
-import shlex
 import subprocess
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import dustagg_examples as dx  # noqa: E402
+sys.path.insert(0, os.path.join(dx.TOP, "validation"))
+from unionfind import UnionFind    # noqa: E402  (validation/unionfind.py: the one union-find of the scripts)
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-TOP = os.path.dirname(os.path.dirname(HERE))
 DECK = os.path.join(HERE, "in.stock_comparison")
-
-
-def load_plot_module():
-    path = os.path.join(HERE, "..", "aggregate_collision", "plot.py")
-    spec = importlib.util.spec_from_file_location("aggregate_collision_plot", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def material(path, name):
@@ -63,46 +55,22 @@ def labels(x, y, z, rad, reach):
     """Connected components of the pairs with centre distance < r_i + r_j + reach (union-find)."""
     n = len(x)
     p = np.stack([x, y, z], axis=1)
-    parent = np.arange(n)
-
-    def find(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
+    uf = UnionFind(n)
     coord = 0
     for i in range(n):
         d = np.linalg.norm(p[i + 1:] - p[i], axis=1)
         js = np.nonzero(d < rad[i] + rad[i + 1:] + reach)[0] + i + 1
         coord += len(js)
         for j in js:
-            a, b = find(i), find(j)
-            if a != b:
-                parent[max(a, b)] = min(a, b)
-    return np.array([find(i) for i in range(n)]), 2.0 * coord / n
+            uf.union(i, int(j))
+    return np.array(uf.labels()), 2.0 * coord / n
 
 
 def lammps(args, env, cwd, log, np_=1):
-    cmd = shlex.split(os.environ.get("LMP", "lmp"))
-    if np_ > 1:
-        root = ["--allow-run-as-root"] if os.geteuid() == 0 else []
-        cmd = ["mpirun", "--oversubscribe"] + root + ["-np", str(np_)] + cmd
-    cmd += ["-in", DECK, "-log", log, "-screen", "none"]
-    for k, v in args.items():
-        cmd += ["-var", k, str(v)]
-    t0 = time.time()
-    p = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
-    text = open(os.path.join(cwd, log)).read() if os.path.exists(os.path.join(cwd, log)) else ""
-    if p.returncode != 0:
-        err = [l for l in (text + p.stdout + p.stderr).splitlines() if "ERROR" in l]
-        raise RuntimeError(f"LAMMPS failed: {' '.join(cmd)}: {err[-1] if err else p.stderr[-500:]}")
-    return text, time.time() - t0
+    return dx.lammps(DECK, args, env, cwd, log, np_)
 
 
-def kv(text, tag):
-    line = [l for l in text.splitlines() if l.startswith(tag + ":")][-1]
-    tok = line.split(":", 1)[1].split()
-    return {tok[k]: tok[k + 1] for k in range(0, len(tok) - 1, 2)}
+kv = dx.tagged
 
 
 def main():
@@ -123,15 +91,9 @@ def main():
     a = ap.parse_args()
     if a.full:
         a.N, a.speeds = 1000, "0.75 1.5 3 4.5 6 9 12 18"
-    env = dict(os.environ)
-    if not env.get("LAMMPS_POTENTIALS"):
-        env["LAMMPS_POTENTIALS"] = os.path.join(TOP, "potentials")
-    if not env.get("LAMMPS_PLUGIN_PATH") and env.get("PLUGIN"):
-        env["LAMMPS_PLUGIN_PATH"] = os.path.dirname(os.path.abspath(env["PLUGIN"]))
-    if not env.get("LAMMPS_PLUGIN_PATH"):
-        sys.exit("run.py: set LAMMPS_PLUGIN_PATH (or PLUGIN) to find dustaggplugin.so")
+    env = dx.lammps_env()
     E, nu, gamma = material(os.path.join(env["LAMMPS_POTENTIALS"], "dustagg.materials"), a.material)
-    mod = load_plot_module()
+    mod = dx.aggregate_collision_plot()    # classify(), read_dump(): one definition of the outcome classes
     os.makedirs(a.out, exist_ok=True)
     out = os.path.abspath(a.out)
     jobs = [(s, float(v)) for v in a.speeds.split() for s in ("dust", "granular")]
@@ -168,14 +130,8 @@ def main():
               f"{ek / ek0:.3f} ({wall:.0f} s, {time.time() - t0:.0f} s so far)", flush=True)
         return row
 
-    with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as ex:
-        rows = list(ex.map(one, jobs))
-    keys = list(rows[0].keys())
-    with open(os.path.join(out, "comparison.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys)
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: (f"{r[k]:.6g}" if isinstance(r[k], float) else r[k]) for k in keys})
+    rows = dx.run_jobs(one, jobs, a.jobs)
+    dx.write_table(os.path.join(out, "comparison.csv"), rows)
     subprocess.run([sys.executable, os.path.join(HERE, "plot.py"), out], check=True)
     print(f"run.py: results in {out} (comparison.csv, comparison.png, *.dat, log.*.lammps); {time.time() - t0:.0f} s")
 

@@ -17,20 +17,16 @@ Writes strength.csv (one row per case), strength_series.csv (every sample), stre
 """
 import argparse
 import csv
+import math
 import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import dustagg_examples as dx  # noqa: E402
 
 FACTOR = 3.0    # tolerance on a strength: a factor 3 either way (one small cake, one seed, plates not periodic)
 R_BLUM, GAMMA_SIO2 = 0.75e-6, 0.020
 START_SKIP = 0.02    # displacement / height of the start transient left out of the strength
-
-
-def results(path):
-    out = {}
-    for line in open(path):
-        w = line.split()
-        if w and w[0] == "RESULT:":
-            out.update(dict(zip(w[1::2], w[2::2])))
-    return out
 
 
 def gamma_of(material):
@@ -75,7 +71,7 @@ def main():
     for c in a.cases.split():
         test, phi = c.split(":")
         name = f"{test}_phi{phi}"
-        info = results(os.path.join(a.out, f"log.{name}.lammps"))
+        info = dx.results(os.path.join(a.out, f"log.{name}.lammps"))
         rows = read_dat(os.path.join(a.out, name + ".dat"))
         key = "sigma" if test == "tensile" else "tau"
         s = smooth([r[key] for r in rows])
@@ -102,9 +98,7 @@ def main():
     gamma = gamma_of(cases[0]["material"])
     r0 = cases[0]["r0"]
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = dx.pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.6))
     for c in cases:
         ax[0].plot([r["disp"] for r in c["rows"]], c["s"], "-", lw=1,
@@ -149,17 +143,12 @@ def main():
                          "INFO"])
     ten = sorted([c for c in cases if c["test"] == "tensile"], key=lambda c: c["phi"])
     if len(ten) >= 2 and ten[0]["strength"] > 0 and ten[-1]["strength"] > 0:
-        import math
         slope = math.log(ten[-1]["strength"] / ten[0]["strength"]) / math.log(ten[-1]["phi"] / ten[0]["phi"])
         rows.append(["strength", "exponent of tensile strength against phi (two cakes)", f"{slope:.3g}", "1.8", "-",
                      "Tatsuuma et al. 2019", "INFO"])
         rows.append(["strength", "tensile strength grows with phi", "yes" if slope > 0 else "no", "yes", "-",
                      "Tatsuuma et al. 2019; Seizinger et al. 2013", "PASS" if slope > 0 else "FAIL"])
-    with open(a.rows, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["experiment", "quantity", "measured", "reference", "tolerance", "source", "pass"])
-        w.writerows(rows)
-    print(f"plot.py: wrote {a.rows} ({len(rows)} rows)")
+    dx.write_rows(a.rows, rows)
 
 
 if __name__ == "__main__":

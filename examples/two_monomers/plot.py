@@ -15,32 +15,20 @@ CSV; if --outcome is given, the OUTCOME lines are parsed into a summary CSV as w
 import argparse
 import csv
 import math
+import os
 import re
 import sys
 
-import matplotlib
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import dustagg_examples as dx  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = dx.pyplot()
 
 COLUMNS = ["step", "time", "sep", "vrel", "ncontact", "E_kin", "U_N", "E_break", "E_create", "E_damp", "E_total"]
 
 
 def read_series(path):
-    meta, rows = {}, []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("# two_monomers"):
-                words = line.split()[2:]
-                meta = {k: float(v) for k, v in zip(words[0::2], words[1::2])}
-            elif line.startswith("#") or not line.strip():
-                continue
-            else:
-                rows.append([float(x) for x in line.split()])
-    if not meta or not rows:
-        sys.exit(f"plot.py: {path} is not a two_monomers time series (header or data missing)")
-    series = {name: [r[k] for r in rows] for k, name in enumerate(COLUMNS)}
-    return meta, series
+    return dx.read_series(path, "two_monomers", COLUMNS, "a two_monomers")
 
 
 def read_outcomes(path):
