@@ -15,41 +15,19 @@ import os
 import subprocess
 import sys
 
-DECK = """{load}
-units si
-atom_style sphere
-atom_modify map array
-boundary f f f
-comm_modify vel yes
-region box block -1e-6 1e-6 -1e-6 1e-6 -1e-6 1e-6
-create_box 1 box
-create_atoms 1 single -0.9995e-7 0 0 units box
-create_atoms 1 single  0.9995e-7 2e-10 0 units box
-set type 1 diameter 2e-7
-set type 1 density 1000
-velocity all set 0 0 0
-pair_style dust/jkr
-pair_coeff * * {matfile} ice_wada2007
-neighbor 2e-8 bin
+from ice_pair_deck import deck, run_tagged
+
+# after the shared deck (ice_pair_deck.py): at rest, second monomer 0.2 nm sideways, 500 steps
+TAIL = """velocity all set 0 0 0
 fix nve all nve/sphere
-fix q all dust/orient
-timestep 1e-11
 variable sep equal x[2]-x[1]
 run 500 post no
-print "RESULT ${{sep}} $(fx[1]) $(fy[1]) $(vy[2])"
+print "RESULT ${sep} $(fx[1]) $(fy[1]) $(vy[2])"
 """
 
 
-def run(lmp, cwd, deck):
-    os.makedirs(cwd, exist_ok=True)
-    with open(os.path.join(cwd, "in.deck"), "w") as f:
-        f.write(deck)
-    p = subprocess.run([lmp, "-in", "in.deck", "-log", "log.deck", "-nocite"], cwd=cwd, capture_output=True,
-                       text=True)
-    res = [l.split()[1:] for l in p.stdout.splitlines() if l.startswith("RESULT ")]
-    if p.returncode != 0 or not res:
-        sys.exit(f"check_builtin_lammps: {lmp} failed:\n{p.stdout[-3000:]}\n{p.stderr[-2000:]}")
-    return [float(x) for x in res[-1]]
+def run(lmp, cwd, load, matfile):
+    return run_tagged("check_builtin_lammps", lmp, cwd, deck(load, matfile, TAIL, y2="2e-10"), "RESULT")[0]
 
 
 def main():
@@ -70,8 +48,8 @@ def main():
             sys.exit(f"check_builtin_lammps: '{word}' missing from 'lmp -h' of {blmp}")
     mat = os.path.join(a.potentials, "dustagg.materials")
     out = os.path.join(a.scratch, "builtin_lammps")
-    got = run(blmp, os.path.join(out, "builtin"), DECK.format(load="", matfile=mat))
-    ref = run(a.lmp, os.path.join(out, "plugin"), DECK.format(load=f"plugin load {a.plugin}", matfile=mat))
+    got = run(blmp, os.path.join(out, "builtin"), "", mat)
+    ref = run(a.lmp, os.path.join(out, "plugin"), f"plugin load {a.plugin}", mat)
     scale = [max(abs(r), 1e-300) for r in ref]
     if not all(abs(g - r) <= 1e-9 * s for g, r, s in zip(got, ref, scale)) or got[1] == 0.0:
         sys.exit(f"check_builtin_lammps: built-in {got} vs plugin {ref}")

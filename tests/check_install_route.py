@@ -15,40 +15,18 @@ import shutil
 import subprocess
 import sys
 
-DECK = """{load}
-units si
-atom_style sphere
-atom_modify map array
-boundary f f f
-comm_modify vel yes
-region box block -1e-6 1e-6 -1e-6 1e-6 -1e-6 1e-6
-create_box 1 box
-create_atoms 1 single -0.9995e-7 0 0 units box
-create_atoms 1 single  0.9995e-7 0 0 units box
-set type 1 diameter 2e-7
-set type 1 density 1000
-pair_style dust/jkr
-pair_coeff * * {matfile} ice_wada2007
-neighbor 2e-8 bin
-timestep 1e-11
-fix q all dust/orient
-variable f1 equal fx[1]
+from ice_pair_deck import deck, run_tagged
+
+# after the shared deck (ice_pair_deck.py): the forces of the first step
+TAIL = """variable f1 equal fx[1]
 variable f2 equal fx[2]
 run 0 post no
-print "FORCES ${{f1}} ${{f2}}"
+print "FORCES ${f1} ${f2}"
 """
 
 
-def run_lmp(lmp, cwd, deck, env):
-    path = os.path.join(cwd, "in.route")
-    with open(path, "w") as f:
-        f.write(deck)
-    p = subprocess.run([lmp, "-in", "in.route", "-log", "log.route", "-nocite"], cwd=cwd, env=env,
-                       capture_output=True, text=True)
-    forces = [l.split()[1:3] for l in p.stdout.splitlines() if l.startswith("FORCES ")]
-    if p.returncode != 0 or not forces:
-        sys.exit(f"check_install_route: lmp failed in {cwd}:\n{p.stdout[-3000:]}\n{p.stderr[-2000:]}")
-    return [float(x) for x in forces[-1]], p.stdout
+def run_lmp(lmp, cwd, load, matfile, env):
+    return run_tagged("check_install_route", lmp, cwd, deck(load, matfile, TAIL), "FORCES", env)
 
 
 def main():
@@ -78,11 +56,11 @@ def main():
     for k, v in want.items():
         if os.path.realpath(env.get(k, "")) != os.path.realpath(v):
             sys.exit(f"check_install_route: dustagg-env.sh sets {k}={env.get(k)}, expected {v}")
-    f_inst, out = run_lmp(a.lmp, run_dir, DECK.format(load="", matfile="dustagg.materials"), env)
+    f_inst, out = run_lmp(a.lmp, run_dir, "", "dustagg.materials", env)
     if f"Loaded 1 plugins from {env['LAMMPS_PLUGIN_PATH']}" not in out:
         sys.exit(f"check_install_route: no autoload message from {env['LAMMPS_PLUGIN_PATH']}:\n{out[-2000:]}")
-    f_ref, _ = run_lmp(a.lmp, ref_dir, DECK.format(load=f"plugin load {a.plugin}",
-                                                   matfile=os.path.join(a.potentials, "dustagg.materials")), clean)
+    f_ref, _ = run_lmp(a.lmp, ref_dir, f"plugin load {a.plugin}", os.path.join(a.potentials, "dustagg.materials"),
+                       clean)
     # Newton's third law holds to rounding (the pair force is applied as +F and -F)
     if f_inst[0] == 0.0 or abs(f_inst[0] + f_inst[1]) > 1e-12 * abs(f_inst[0]) or f_inst != f_ref:
         sys.exit(f"check_install_route: installed route forces {f_inst}, build-tree plugin {f_ref}")
