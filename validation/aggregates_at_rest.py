@@ -28,6 +28,8 @@ import tempfile
 
 import numpy as np
 
+from unionfind import labels
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
 MATFILE = os.path.join(TOP, "potentials", "dustagg.materials")
@@ -41,15 +43,6 @@ CASES = [("bpca", 300, ""), ("bcca", 256, ""), ("bam1", 300, ""), ("bam2", 300, 
 def components(r, x, period=None, tol=1e-10):
     """Connected parts of the graph of pairs with |x_i - x_j| <= (r_i + r_j)(1 + tol) (union-find, brute force);
     period: the box lengths of the periodic directions (None or inf where not periodic), minimum image."""
-    n = len(r)
-    parent = list(range(n))
-
-    def find(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
     dx = x[:, None, :] - x[None, :, :]
     if period is not None:
         L = np.asarray(period, float)
@@ -57,11 +50,7 @@ def components(r, x, period=None, tol=1e-10):
         dx[..., per] -= L[per] * np.round(dx[..., per] / L[per])
     d2 = (dx ** 2).sum(-1)
     touch = d2 <= ((r[:, None] + r[None, :]) * (1 + tol)) ** 2
-    for i, j in zip(*np.nonzero(np.triu(touch, 1))):
-        a, b = find(i), find(j)
-        if a != b:
-            parent[max(a, b)] = min(a, b)
-    return len({find(i) for i in range(n)})
+    return len(set(labels(len(r), zip(*np.nonzero(np.triu(touch, 1))))))
 
 
 def run(lmp, plugin, method, n, extra, steps, tmp):

@@ -8,7 +8,12 @@ Variants: 'new'   pair_style dust/jkr events located (the default), all channels
                   parameters of examples/stock_comparison (equal stiffnesses and limits at equilibrium, from compute
                   dust/scales of the same atoms).
 Every contact number is read from compute dust/scales (no contact formula is re-derived here)."""
-import math, os, re
+import math, os, re, sys
+
+# validation/unionfind.py: the one union-find of the repository's scripts
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                                "validation"))
+from unionfind import UnionFind    # noqa: E402
 
 R_MONO, RHO, MATERIAL = 0.6e-6, 2650.0, "silicate_seizinger2012"
 VARIANTS = ("new", "old", "stock")
@@ -157,13 +162,7 @@ def graph_observables(xs, cut):
     cell = {}
     for i, p in enumerate(xs):
         cell.setdefault(tuple(int(math.floor(c / cut)) for c in p), []).append(i)
-    parent = list(range(n))
-
-    def find(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
+    uf = UnionFind(n)
     nc = 0
     c2 = cut * cut
     for (cx, cy, cz), members in cell.items():
@@ -174,10 +173,10 @@ def graph_observables(xs, cut):
                         for i in members:
                             if i < j and sum((xs[i][k] - xs[j][k]) ** 2 for k in range(3)) < c2:
                                 nc += 1
-                                parent[find(i)] = find(j)
+                                uf.union(i, j)
     sizes = {}
-    for i in range(n):
-        sizes[find(i)] = sizes.get(find(i), 0) + 1
+    for root in uf.labels():
+        sizes[root] = sizes.get(root, 0) + 1
     return nc, max(sizes.values()) / n
 
 
