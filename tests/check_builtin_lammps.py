@@ -10,12 +10,11 @@ so the two agree to rounding, not bitwise; over 500 steps rounding stays below 1
 usage: check_builtin_lammps.py --builtin BUILD_DIR --lmp PLUGIN_LMP --plugin PLUGIN --potentials DIR --scratch DIR
 Prints "skipped:" and exits 77 when no built-in build is configured (DUSTAGG_BUILTIN_DIR).
 """
-import argparse
 import os
 import subprocess
 import sys
 
-from ice_pair_deck import deck, run_tagged
+from ice_pair_deck import deck, required_args, run_tagged
 
 # after the shared deck (ice_pair_deck.py): at rest, second monomer 0.2 nm sideways, 500 steps
 TAIL = """velocity all set 0 0 0
@@ -31,10 +30,7 @@ def run(lmp, cwd, load, matfile):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    for k in ("--builtin", "--lmp", "--plugin", "--potentials", "--scratch"):
-        ap.add_argument(k, required=True)
-    a = ap.parse_args()
+    a = required_args("--builtin", "--lmp", "--plugin", "--potentials", "--scratch")
     blmp = os.path.join(a.builtin, "lmp")
     if not a.builtin or not os.access(blmp, os.X_OK):
         print(f"skipped: no LAMMPS with DUSTAGG built in (DUSTAGG_BUILTIN_DIR='{a.builtin}'; "

@@ -9,13 +9,12 @@ force the build-tree plugin gives with 'plugin load' (the same code, found anoth
 
 usage: check_install_route.py --lmp LMP --build BUILD_DIR --plugin PLUGIN --potentials DIR --scratch DIR
 """
-import argparse
 import os
 import shutil
 import subprocess
 import sys
 
-from ice_pair_deck import deck, run_tagged
+from ice_pair_deck import deck, required_args, run_tagged
 
 # after the shared deck (ice_pair_deck.py): the forces of the first step
 TAIL = """variable f1 equal fx[1]
@@ -30,10 +29,7 @@ def run_lmp(lmp, cwd, load, matfile, env):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    for k in ("--lmp", "--build", "--plugin", "--potentials", "--scratch"):
-        ap.add_argument(k, required=True)
-    a = ap.parse_args()
+    a = required_args("--lmp", "--build", "--plugin", "--potentials", "--scratch")
     root = os.path.join(a.scratch, "install_route")
     shutil.rmtree(root, ignore_errors=True)
     prefix, run_dir, ref_dir = (os.path.join(root, d) for d in ("prefix", "run", "ref"))

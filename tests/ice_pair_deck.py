@@ -4,6 +4,7 @@
 
 Two Wada et al. 2007 ice monomers (r = 0.1 um) at 0.1 nm overlap (below delta0 = 1 nm, so the contact pulls them
 together), pair dust/jkr with fix dust/orient, dt = 1e-11 s; the caller adds its run and a tagged print line."""
+import argparse
 import os
 import subprocess
 import sys
@@ -26,6 +27,14 @@ neighbor 2e-8 bin
 timestep 1e-11
 fix q all dust/orient
 """
+
+
+def required_args(*keys):
+    """the command line of the checks: every option of KEYS required"""
+    ap = argparse.ArgumentParser()
+    for k in keys:
+        ap.add_argument(k, required=True)
+    return ap.parse_args()
 
 
 def deck(load, matfile, tail, y2="0"):

@@ -19,10 +19,10 @@ fi
 OUT="$work" METHOD=bam1 N=$n SPEEDS=$v NP=$np bash "$here/run.sh" > "$work/run.log" 2>&1 || { tail -20 "$work/run.log"; exit 1; }
 p="bam1_N${n}_v${v}_b0.0"
 cp "$work/$p.png" "$out/"
-"$py" - "$work/$p.dat" "$work/outcome.csv" "$out" "$p" <<'PY'
+"$py" - "$work/$p.dat" "$work/outcome.csv" "$out" "$p" "$here" <<'PY'
 import csv, os, sys
 import numpy as np
-dat, outcome, out, p = sys.argv[1:5]
+dat, outcome, out, p, here = sys.argv[1:6]
 ts = np.loadtxt(dat, comments="#", ndmin=2)
 # columns: time nfrag largest coord E_kin E_dissipated E_total E_break E_create E_damp E_roll E_slide E_twist E_elastic
 d = ts[-1] - ts[0]
@@ -45,10 +45,9 @@ for col, name in ((9, "damping"), (10, "rolling"), (11, "sliding"), (12, "twisti
 o = list(csv.DictReader(open(outcome)))[-1]
 rows.append([exp, "outcome (growth efficiency)", f"{o['outcome']} ({float(o['growth_efficiency']):+.3f})", "-", "-",
              "classify() of examples/aggregate_collision/plot.py", "info"])
-with open(os.path.join(out, "rows.csv"), "w", newline="") as f:
-    w = csv.writer(f)
-    w.writerow(["experiment", "quantity", "measured", "reference", "tolerance", "source", "pass"])
-    w.writerows(rows)
+sys.path.insert(0, os.path.join(here, "..", "common"))
+import dustagg_examples as dx  # noqa: E402
+dx.write_rows(os.path.join(out, "rows.csv"), rows, "report.sh")
 with open(os.path.join(out, "notes.md"), "w") as f:
     f.write(f"examples/aggregate_collision/run.sh: two BAM1 aggregates of Seizinger's SiO2 (r = 0.6 um, "
             f"viscoelastic damping), head-on; the time step is the deck's dt = 5e-11 s = T_fast/59. Tolerance "

@@ -19,7 +19,6 @@ BPCA, BAM1 and CPE (extracted to the BAM1 filling factor), 100 monomers each, 5 
 --seeds: one aggregate pair (realisation) per seed and point; summary.csv then has one row per seed and a "mean"
 row per type and impact parameter (mean, lowest and highest fragmentation velocity of the seeds).
 """
-import argparse
 import csv
 import math
 import os
@@ -66,21 +65,10 @@ def frag_velocity(rows):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--out", default="out")
+    ap = dx.collision_args(__doc__, "2 3 4.5 6.5 9.5", "0 0.5", "N = 2000, 9 speeds, 4 impact parameters")
     ap.add_argument("--methods", default="bpca,bam1,cpe")
-    ap.add_argument("--N", type=int, default=100)
-    ap.add_argument("--speeds", default="2 3 4.5 6.5 9.5")
-    ap.add_argument("--b", default="0 0.5")
-    ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--seeds", default="", help='several realisations, e.g. "1 2 3" (default: --seed)')
-    ap.add_argument("--material", default="quartz_wada2007")
-    ap.add_argument("--r", default="1.0e-7")
     ap.add_argument("--damping", default="none")
-    ap.add_argument("--tcross", default="1.5")
-    ap.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
-    ap.add_argument("--np", type=int, default=1, help="MPI ranks per run")
-    ap.add_argument("--full", action="store_true", help="N = 2000, 9 speeds, 4 impact parameters")
     a = ap.parse_args()
     if a.full:
         a.N = 2000

@@ -76,13 +76,13 @@ def read_series(path, tag, columns, what):
 ROW_HEADER = ["experiment", "quantity", "measured", "reference", "tolerance", "source", "pass"]
 
 
-def write_rows(path, rows):
-    """The checked numbers as rows of the validation report (ROW_HEADER)."""
+def write_rows(path, rows, who="plot.py"):
+    """The checked numbers as rows of the validation report (ROW_HEADER); WHO: the script named in the message."""
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(ROW_HEADER)
         w.writerows(rows)
-    print(f"plot.py: wrote {path} ({len(rows)} rows)")
+    print(f"{who}: wrote {path} ({len(rows)} rows)")
 
 
 def write_table(path, rows):
@@ -93,6 +93,15 @@ def write_table(path, rows):
         w.writeheader()
         for r in rows:
             w.writerow({k: (f"{r[k]:.6g}" if isinstance(r[k], float) else r[k]) for k in keys})
+
+
+def save_png(fig, folder, name, wrote):
+    """FIG as FOLDER/NAME (120 dpi, tight layout); prints 'plot.py: wrote PNG' and WROTE (the other outputs)."""
+    fig.tight_layout()
+    png = os.path.join(folder, name)
+    fig.savefig(png, dpi=120)
+    print(f"plot.py: wrote {png}{wrote}")
+    return png
 
 
 def pyplot():
@@ -139,10 +148,16 @@ def transient_end(p):
 
 
 def compression_plot(out, speeds, columns, key, walls, ylabel, title, reference=None):
-    """compression.csv and compression.png of a lattice compression: every interval of the pressure KEY (one of
-    COLUMNS) against phi, one curve per wall speed, the impact transient in grey (WALLS: 'wall' or 'walls', for
-    its legend), on a symmetric-log axis linear within +-LINTHRESH; REFERENCE: (phis, pressures, label) of a
-    literature curve, or None."""
+    """compression.csv and compression.png of a lattice compression (compression_uni, compression_omni): the
+    pressure KEY (one of COLUMNS) against phi, one curve per wall speed, REFERENCE: (phis, pressures, label) of a
+    literature curve, or None.
+
+    Every output interval is plotted, zero and negative (tensile) pressures included, on a symmetric-log axis
+    (linear within +-LINTHRESH). The impact transient is drawn in grey (WALLS: 'wall' or 'walls', for its legend):
+    the first interval holds the spike of the wall hitting the resting sample; at the higher speeds the wall then
+    kicks the top monomers ahead of it and runs out of contact (p = 0) until it catches up; the spike decays over a
+    few intervals. The transient ends at the first interval after the spike with p > 0 that the next interval does
+    not undercut (the end of the spike's decay and of any contact loss); compression.csv marks its rows."""
     rows = read_compression(out, speeds, columns)
     ends = {}
     for v in speeds:
@@ -186,6 +201,25 @@ def compression_plot(out, speeds, columns, key, walls, ylabel, title, reference=
 
 
 # ---- run.py drivers (collision_map, stock_comparison) -------------------------------------------------------------
+
+def collision_args(doc, speeds, b, full):
+    """The command line the collision drivers share (their own options added by the caller): SPEEDS and B the
+    default impact speeds and parameters, FULL the help of --full."""
+    import argparse
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default="out")
+    ap.add_argument("--N", type=int, default=100)
+    ap.add_argument("--speeds", default=speeds)
+    ap.add_argument("--b", default=b)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--material", default="quartz_wada2007")
+    ap.add_argument("--r", default="1.0e-7")
+    ap.add_argument("--tcross", default="1.5")
+    ap.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    ap.add_argument("--full", action="store_true", help=full)
+    return ap
+
 
 def lammps_env():
     """The environment of the runs: LAMMPS_POTENTIALS (default: potentials/ of this checkout, where it exists) and

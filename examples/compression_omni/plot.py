@@ -3,12 +3,8 @@
 # Copyright (c) 2026 the DUSTAGG developers (LICENSE)
 """Filling factor against the mean pressure of the six walls, one curve per wall speed (compression_omni).
 
-Every output interval is plotted, zero and negative (tensile) pressures included, on a symmetric-log axis (linear
-within +-LINTHRESH). The impact transient is drawn in grey: the first
-interval holds the spike of the wall hitting the resting sample; at the higher speeds the wall then kicks the top
-monomers ahead of it and runs out of contact (p = 0) until it catches up; the spike decays over a few intervals. The
-transient ends at the first interval after the spike with p > 0 that the next interval does not undercut (the end of
-the spike's decay and of any contact loss).
+The plot and compression.csv: compression_plot() of examples/common/dustagg_examples.py (every interval, the
+impact transient in grey, a symmetric-log axis).
 
 No literature curve is drawn: the static-compression fit of Guettler et al. 2009 / Geretshauser et al. 2010 that
 compression_uni shows was measured by pressing RBD cakes with a piston, not for a sample confined on all sides, and

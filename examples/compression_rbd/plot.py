@@ -114,10 +114,7 @@ def main():
         ax.set_xlim(0.1, 0.5)
         ax.set_ylim(1e1, 1e7)
         ax.legend(fontsize=7, loc="upper left")
-    fig.tight_layout()
-    png = os.path.join(a.png or a.out, "compression.png")
-    fig.savefig(png, dpi=120)
-    print(f"plot.py: wrote {png} and {os.path.join(a.out, 'compression.csv')}")
+    dx.save_png(fig, a.png or a.out, "compression.png", f" and {os.path.join(a.out, 'compression.csv')}")
 
     if not a.rows:
         return

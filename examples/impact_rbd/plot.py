@@ -84,10 +84,7 @@ def main():
     ax[1].set_xlabel("impact speed [m/s]")
     ax[1].set_ylabel("largest depth / sphere radius")
     ax[1].legend(fontsize=8)
-    fig.tight_layout()
-    png = os.path.join(a.png or a.out, "impact.png")
-    fig.savefig(png, dpi=120)
-    print(f"plot.py: wrote {png}, impact.csv and impact_summary.csv")
+    dx.save_png(fig, a.png or a.out, "impact.png", ", impact.csv and impact_summary.csv")
     if not a.rows:
         return
     rows = []

@@ -18,9 +18,9 @@ if [ "${DUSTAGG_DRY_RUN:-0}" = 1 ]; then
 fi
 OUT="$work" NDT=$ndt VFACTORS="$vf" bash "$here/run.sh" > "$work/run.log" 2>&1 || { tail -20 "$work/run.log"; exit 1; }
 cp "$work/restitution.png" "$work/restitution.csv" "$out/"
-"$py" - "$work/restitution.csv" "$out" "$ndt" <<'PY'
-import csv, math, os, sys
-src, out, ndt = sys.argv[1], sys.argv[2], float(sys.argv[3])
+"$py" - "$work/restitution.csv" "$out" "$ndt" "$here" <<'PY'
+import csv, os, sys
+src, out, ndt, here = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
 rows = []
 for r in csv.DictReader(open(src)):
     v, e, stuck, ea = float(r["v_over_vs"]), float(r["e"]), int(r["stuck"]), float(r["e_analytic_undamped"])
@@ -39,10 +39,9 @@ for r in csv.DictReader(open(src)):
         rows.append([exp, f"e at {v:g} v_s", f"{e:.6f}", f"{ea:.6f}", f"{tol:.2g}",
                      "e = sqrt(1 - v_s^2/v^2) of the undamped JKR contact (Thornton & Ning 1998; Wada et al. 2007)",
                      "pass" if ok else "FAIL"])
-with open(os.path.join(out, "rows.csv"), "w", newline="") as f:
-    w = csv.writer(f)
-    w.writerow(["experiment", "quantity", "measured", "reference", "tolerance", "source", "pass"])
-    w.writerows(rows)
+sys.path.insert(0, os.path.join(here, "..", "common"))
+import dustagg_examples as dx  # noqa: E402
+dx.write_rows(os.path.join(out, "rows.csv"), rows, "report.sh")
 with open(os.path.join(out, "notes.md"), "w") as f:
     f.write(f"examples/restitution/run.sh: two silicate monomers (silicate_seizinger2012, r = 0.6 um) head-on, "
             f"v_s and dt_recommended = T_shortest/50 from compute dust/scales; this run uses dt = {ndt:g} "

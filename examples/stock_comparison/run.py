@@ -15,7 +15,6 @@ Both styles are analysed the same way, from the dumps: two monomers are connecte
 than r_i + r_j + delta_c (delta_c of compute dust/scales, the break distance of pair dust/jkr; pair granular breaks
 closer, at the pull-off force), and the outcome comes from classify() of examples/aggregate_collision/plot.py.
 """
-import argparse
 import os
 import subprocess
 import sys
@@ -74,20 +73,9 @@ kv = dx.tagged
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--out", default="out")
+    ap = dx.collision_args(__doc__, "1.5 3 6 12", "0", "N = 1000, 8 speeds")
     ap.add_argument("--method", default="bam1")
-    ap.add_argument("--N", type=int, default=100)
-    ap.add_argument("--speeds", default="1.5 3 6 12")
-    ap.add_argument("--b", default="0")
-    ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--material", default="quartz_wada2007")
-    ap.add_argument("--r", default="1.0e-7")
-    ap.add_argument("--tcross", default="1.5")
     ap.add_argument("--tmin", default="0.0")
-    ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--np", type=int, default=1)
-    ap.add_argument("--full", action="store_true")
     a = ap.parse_args()
     if a.full:
         a.N, a.speeds = 1000, "0.75 1.5 3 4.5 6 9 12 18"

@@ -119,10 +119,7 @@ def main():
     ax[1].set_title(f"{cases[0]['material']}, r0 = {r0 * 1e6:.2g} um; Blum et al. 2006 (SiO2 0.75 um): 200-1100 Pa",
                     fontsize=9)
     ax[1].legend(fontsize=8)
-    fig.tight_layout()
-    png = os.path.join(a.png or a.out, "strength.png")
-    fig.savefig(png, dpi=120)
-    print(f"plot.py: wrote {png} and {os.path.join(a.out, 'strength.csv')}")
+    dx.save_png(fig, a.png or a.out, "strength.png", f" and {os.path.join(a.out, 'strength.csv')}")
     if not a.rows:
         return
     rows = []
