@@ -6,11 +6,9 @@
 #   LMP=... PLUGIN=... bash report.sh OUTDIR     -> OUTDIR/rows.csv, OUTDIR/<run>.png, OUTDIR/notes.md
 # DUSTAGG_FULL=1: 2 x 5000 BAM1 monomers through MPI (DUSTAGG_NP ranks).
 set -euo pipefail
-out=${1:?usage: report.sh OUTDIR}
 here=$(cd "$(dirname "$0")" && pwd)
-py=${PYTHON:-/usr/bin/python3}
-mkdir -p "$out"; out=$(cd "$out" && pwd)
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+. "$here/../common/report_preamble.sh"
+dustagg_report_dirs "$@"    # out, py, work
 n=150; v=2.0; np=1
 if [ "${DUSTAGG_FULL:-0}" = 1 ]; then n=5000; np=${DUSTAGG_NP:-4}; fi
 if [ "${DUSTAGG_DRY_RUN:-0}" = 1 ]; then

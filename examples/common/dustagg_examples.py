@@ -53,6 +53,12 @@ def results(path):
     return out
 
 
+def data_lines(path):
+    """The words of each data line of a deck's output file (comment lines '#...' and blank lines left out)."""
+    with open(path) as f:
+        return [line.split() for line in f if line.strip() and not line.startswith("#")]
+
+
 def read_series(path, tag, columns, what):
     """A time series of a deck: the key-value header line '# TAG key value ...' and whitespace-separated rows of
     COLUMNS; returns (header dict, column name -> list).  WHAT names the series in the error message."""
@@ -121,16 +127,12 @@ def read_compression(out, speeds, columns):
     """The compress_vSPEED.dat of each speed: rows of step, phi, then the pressures named by COLUMNS."""
     rows = []
     for v in speeds:
-        with open(os.path.join(out, f"compress_v{v}.dat")) as f:
-            for line in f:
-                if line.startswith("#") or not line.strip():
-                    continue
-                w = line.split()
-                if len(w) != 2 + len(columns):
-                    sys.exit(f"plot.py: compress_v{v}.dat: {len(w)} columns, expected step, phi, {', '.join(columns)}")
-                row = {"vwall": float(v), "step": int(w[0]), "phi": float(w[1])}
-                row.update({c: float(x) for c, x in zip(columns, w[2:])})
-                rows.append(row)
+        for w in data_lines(os.path.join(out, f"compress_v{v}.dat")):
+            if len(w) != 2 + len(columns):
+                sys.exit(f"plot.py: compress_v{v}.dat: {len(w)} columns, expected step, phi, {', '.join(columns)}")
+            row = {"vwall": float(v), "step": int(w[0]), "phi": float(w[1])}
+            row.update({c: float(x) for c, x in zip(columns, w[2:])})
+            rows.append(row)
     return rows
 
 

@@ -38,10 +38,7 @@ def tatsuuma(phi, eroll, r0):
 
 def read_dat(path):
     rows = []
-    for line in open(path):
-        if line.startswith("#") or not line.strip():
-            continue
-        w = line.split()
+    for w in dx.data_lines(path):
         step, t, phi, p, nc, er, es, et = w[:8]
         pf, pl = (float(w[8]), float(w[9])) if len(w) >= 10 else (float("nan"), float("nan"))
         rows.append(dict(step=int(step), time=float(t), phi=float(phi), p=float(p), contacts=int(float(nc)),

@@ -9,9 +9,9 @@
 set -euo pipefail
 [ $# -eq 1 ] || { echo "usage: LMP=... PLUGIN=... bash report.sh OUTDIR" >&2; exit 2; }
 HERE=$(cd "$(dirname "$0")" && pwd)
+. "$HERE/../common/report_preamble.sh"
 if [ "${DUSTAGG_FULL:-0}" = 1 ]; then
-  root=$( [ "$(id -u)" = 0 ] && echo "--allow-run-as-root --oversubscribe " || true)
-  export L=60 SPEEDS="0.1 0.3 1" LMP="mpirun $root-np ${DUSTAGG_NP:-4} ${LMP:-lmp}"
+  export L=60 SPEEDS="0.1 0.3 1" LMP="$(dustagg_mpi_lmp)"
 fi
 if [ "${DUSTAGG_DRY_RUN:-0}" = 1 ]; then
   DRY_RUN=1 PLUGIN=${PLUGIN:-unset} LMP=${LMP:-lmp} bash "$HERE/run.sh"; exit 0

@@ -24,10 +24,8 @@ import dustagg_examples as dx  # noqa: E402
 
 def read_dat(path):
     rows = []
-    for line in open(path):
-        if line.startswith("#") or not line.strip():
-            continue
-        t, z, vz, d, fz, eks, ek, e = map(float, line.split())
+    for w in dx.data_lines(path):
+        t, z, vz, d, fz, eks, ek, e = map(float, w)
         rows.append(dict(time=t, z=z, vz=vz, depth=d, fz=fz, Ek_sphere=eks, Ek=ek, E=e))
     return rows
 

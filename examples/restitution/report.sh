@@ -6,11 +6,9 @@
 #   LMP=... PLUGIN=... bash report.sh OUTDIR     -> OUTDIR/rows.csv, OUTDIR/restitution.png, OUTDIR/notes.md
 # DUSTAGG_FULL=1: more speeds and dt = dt_recommended/100.
 set -euo pipefail
-out=${1:?usage: report.sh OUTDIR}
 here=$(cd "$(dirname "$0")" && pwd)
-py=${PYTHON:-/usr/bin/python3}
-mkdir -p "$out"; out=$(cd "$out" && pwd)
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+. "$here/../common/report_preamble.sh"
+dustagg_report_dirs "$@"    # out, py, work
 ndt=0.05; vf="0.5 0.95 1.05 1.1 1.2 1.5 2 3 5 12 20"
 if [ "${DUSTAGG_FULL:-0}" = 1 ]; then ndt=0.01; vf="0.5 0.8 0.95 0.99 1.01 1.05 1.1 1.2 1.5 2 3 5 8 12 20"; fi
 if [ "${DUSTAGG_DRY_RUN:-0}" = 1 ]; then

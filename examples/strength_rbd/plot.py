@@ -48,10 +48,8 @@ def tatsuuma(phi, r0, gamma):
 
 def read_dat(path):
     rows = []
-    for line in open(path):
-        if line.startswith("#") or not line.strip():
-            continue
-        step, t, d, sig, tau, e = line.split()
+    for w in dx.data_lines(path):
+        step, t, d, sig, tau, e = w
         rows.append(dict(step=int(step), time=float(t), disp=float(d), sigma=float(sig), tau=float(tau), E=float(e)))
     return rows
 

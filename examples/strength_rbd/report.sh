@@ -8,9 +8,9 @@
 set -euo pipefail
 [ $# -eq 1 ] || { echo "usage: LMP=... PLUGIN=... bash report.sh OUTDIR" >&2; exit 2; }
 HERE=$(cd "$(dirname "$0")" && pwd)
+. "$HERE/../common/report_preamble.sh"
 if [ "${DUSTAGG_FULL:-0}" = 1 ]; then
-  root=$( [ "$(id -u)" = 0 ] && echo "--allow-run-as-root --oversubscribe " || true)
-  export L=80 CASES="tensile:0 tensile:0.25 tensile:0.3 tensile:0.4 shear:0 shear:0.3" LMP="mpirun $root-np ${DUSTAGG_NP:-4} ${LMP:-lmp}"
+  export L=80 CASES="tensile:0 tensile:0.25 tensile:0.3 tensile:0.4 shear:0 shear:0.3" LMP="$(dustagg_mpi_lmp)"
 fi
 if [ "${DUSTAGG_DRY_RUN:-0}" = 1 ]; then
   echo "strength_rbd: LMP=\"${LMP:-lmp}\" L=${L:-default} ${CASES:+CASES=\"$CASES\" }${SPEEDS:+SPEEDS=\"$SPEEDS\" }${H:+H=$H }${RS:+RS=$RS }bash $HERE/run.sh"
