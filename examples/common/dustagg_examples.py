@@ -110,6 +110,17 @@ def save_png(fig, folder, name, wrote):
     return png
 
 
+def plot_args(doc, png_help=None):
+    """The command line the RBD plot scripts share: OUTDIR, --png DIR (default OUTDIR), --rows FILE (report rows);
+    the caller adds its own options."""
+    import argparse
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out")
+    ap.add_argument("--png", default=None, help=png_help)
+    ap.add_argument("--rows", default=None)
+    return ap
+
+
 def pyplot():
     """matplotlib.pyplot on the file-only Agg backend."""
     import matplotlib

@@ -19,3 +19,15 @@ dustagg_mpi_lmp() {
   [ "$(id -u)" = 0 ] && root="--allow-run-as-root --oversubscribe "
   echo "mpirun $root-np ${DUSTAGG_NP:-4} ${LMP:-lmp}"
 }
+
+# dustagg_report_run_sh OUTDIR NAME: the example's run.sh (in HERE) with OUT=OUTDIR/NAME_run, its report rows in
+# OUTDIR/rows.csv and its PNG in OUTDIR; sets D (OUTDIR, absolute).
+dustagg_report_run_sh() {
+  mkdir -p "$1"; D=$(cd "$1" && pwd)
+  OUT="$D/$2_run" ROWS="$D/rows.csv" PNG="$D" bash "$HERE/run.sh"
+}
+
+# dustagg_report_dry NAME: prints the run.sh command line of a dry run (LMP and the sizes set in the environment).
+dustagg_report_dry() {
+  echo "$1: LMP=\"${LMP:-lmp}\" L=${L:-default} ${CASES:+CASES=\"$CASES\" }${SPEEDS:+SPEEDS=\"$SPEEDS\" }${H:+H=$H }${RS:+RS=$RS }bash $HERE/run.sh"
+}

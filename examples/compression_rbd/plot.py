@@ -17,7 +17,6 @@ Writes compression.csv (every sample), compression.png and, with --rows, the che
 
   python3 plot.py OUTDIR --modes "uni omni periodic" --speeds "0.1 0.5 2" [--png DIR] [--rows rows.csv]
 """
-import argparse
 import csv
 import math
 import os
@@ -54,13 +53,10 @@ def p_at(rows, phi, half=0.01, key="p"):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("out")
+    ap = dx.plot_args(__doc__, "folder of compression.png (default: OUTDIR)")
     ap.add_argument("--modes", default="uni omni periodic")
     ap.add_argument("--speeds", default="0.1 0.5 2")
     ap.add_argument("--diag", default="none", help="SPEED:WALLSLIDE of the omni diagnostic run, or none")
-    ap.add_argument("--png", default=None, help="folder of compression.png (default: OUTDIR)")
-    ap.add_argument("--rows", default=None)
     a = ap.parse_args()
     modes, speeds = a.modes.split(), a.speeds.split()
     data, info = {}, {}

@@ -16,8 +16,7 @@ fi
 if [ "${DUSTAGG_DRY_RUN:-0}" = 1 ]; then
   DRY_RUN=1 PLUGIN=${PLUGIN:-unset} LMP=${LMP:-lmp} bash "$HERE/run.sh"; exit 0
 fi
-mkdir -p "$1"; D=$(cd "$1" && pwd)
-OUT="$D/compression_run" ROWS="$D/rows.csv" PNG="$D" bash "$HERE/run.sh"
+dustagg_report_run_sh "$1" compression
 cat > "$D/notes.md" <<NOTE
 examples/compression_rbd/run.sh: an RBD cake of silicate_seizinger2012 (r0 = 0.6 um, viscoelastic damping), edge
 L = ${L:-20} r0, the layer within 20 r0 of the deposition floor and the loose top cut away; compressed uni

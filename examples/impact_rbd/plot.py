@@ -12,7 +12,6 @@ Writes impact.csv (every sample), impact_summary.csv, impact.png and, with --row
 
   python3 plot.py OUTDIR --speeds "0.5 1 2" [--png DIR] [--rows rows.csv]
 """
-import argparse
 import csv
 import math
 import os
@@ -31,11 +30,8 @@ def read_dat(path):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("out")
+    ap = dx.plot_args(__doc__)
     ap.add_argument("--speeds", default="0.25 0.5 1")
-    ap.add_argument("--png", default=None)
-    ap.add_argument("--rows", default=None)
     a = ap.parse_args()
     speeds = a.speeds.split()
     runs = []

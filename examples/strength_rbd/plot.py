@@ -15,7 +15,6 @@ Writes strength.csv (one row per case), strength_series.csv (every sample), stre
 
   python3 plot.py OUTDIR --cases "tensile:0 tensile:0.3 shear:0" [--png DIR] [--rows rows.csv]
 """
-import argparse
 import csv
 import math
 import os
@@ -59,11 +58,8 @@ def smooth(y, k=5):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("out")
+    ap = dx.plot_args(__doc__)
     ap.add_argument("--cases", default="tensile:0 tensile:0.3 shear:0")
-    ap.add_argument("--png", default=None)
-    ap.add_argument("--rows", default=None)
     a = ap.parse_args()
     cases = []
     for c in a.cases.split():

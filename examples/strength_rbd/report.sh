@@ -13,8 +13,7 @@ if [ "${DUSTAGG_FULL:-0}" = 1 ]; then
   export L=80 CASES="tensile:0 tensile:0.25 tensile:0.3 tensile:0.4 shear:0 shear:0.3" LMP="$(dustagg_mpi_lmp)"
 fi
 if [ "${DUSTAGG_DRY_RUN:-0}" = 1 ]; then
-  echo "strength_rbd: LMP=\"${LMP:-lmp}\" L=${L:-default} ${CASES:+CASES=\"$CASES\" }${SPEEDS:+SPEEDS=\"$SPEEDS\" }${H:+H=$H }${RS:+RS=$RS }bash $HERE/run.sh"
+  dustagg_report_dry strength_rbd
   exit 0
 fi
-mkdir -p "$1"; D=$(cd "$1" && pwd)
-OUT="$D/strength_run" ROWS="$D/rows.csv" PNG="$D" bash "$HERE/run.sh"
+dustagg_report_run_sh "$1" strength
