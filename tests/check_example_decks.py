@@ -23,7 +23,8 @@ RULES = [
     ("a path into the checkout's potentials/", re.compile(r"\.\./(\.\./)?potentials")),
     # examples/common (preamble.sh, dustagg_examples.py) is the examples' shared code, not another example
     ("a script of another example",
-     re.compile(r"\$HERE/\.\./(?!\.\./potentials|common/)|\.\./(?!common/)[A-Za-z_]+/(run\.sh|in\.[A-Za-z_]+|plot\.py)")),
+     re.compile(r"\$HERE/\.\./(?!\.\./potentials|common/)"
+                r"|\.\./(?!common/)[A-Za-z_]+/(run\.sh|in\.[A-Za-z_]+|plot\.py)")),
     ("a matfile variable (use pair_coeff * * dustagg.materials and LAMMPS_POTENTIALS)",
      re.compile(r"^\s*variable\s+matfile\b")),
     ("a material constant E, nu or gamma repeated in a variable",

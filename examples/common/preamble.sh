@@ -10,7 +10,8 @@ PY=${PYTHON:-/usr/bin/python3}
 
 # LAMMPS_POTENTIALS: the folder holding dustagg.materials (pair dust/jkr looks there).
 dustagg_potentials() {
-  [ -f "${LAMMPS_POTENTIALS:-}/dustagg.materials" ] || { echo "run.sh: set LAMMPS_POTENTIALS to the folder holding dustagg.materials (potentials/ of DUSTAGG)" >&2; exit 1; }
+  [ -f "${LAMMPS_POTENTIALS:-}/dustagg.materials" ] || {
+    echo "run.sh: set LAMMPS_POTENTIALS to the folder holding dustagg.materials (potentials/ of DUSTAGG)" >&2; exit 1; }
 }
 
 # The plugin: LAMMPS_PLUGIN_PATH (LAMMPS loads dustaggplugin.so from there at start-up), or PLUGIN=/path/to/it,
@@ -21,7 +22,8 @@ dustagg_plugin_var() {
     [ -f "$PLUGIN" ] || { echo "run.sh: plugin $PLUGIN not found" >&2; exit 1; }
     plugvar=(-var plugin "$(cd "$(dirname "$PLUGIN")" && pwd)/$(basename "$PLUGIN")")
   else
-    [ -n "${LAMMPS_PLUGIN_PATH:-}" ] || { echo "run.sh: set LAMMPS_PLUGIN_PATH to the folder holding dustaggplugin.so (or PLUGIN to its path)" >&2; exit 1; }
+    [ -n "${LAMMPS_PLUGIN_PATH:-}" ] || {
+      echo "run.sh: set LAMMPS_PLUGIN_PATH to the folder holding dustaggplugin.so (or PLUGIN to its path)" >&2; exit 1; }
   fi
   dustagg_potentials
 }

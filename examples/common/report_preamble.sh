@@ -29,5 +29,6 @@ dustagg_report_run_sh() {
 
 # dustagg_report_dry NAME: prints the run.sh command line of a dry run (LMP and the sizes set in the environment).
 dustagg_report_dry() {
-  echo "$1: LMP=\"${LMP:-lmp}\" L=${L:-default} ${CASES:+CASES=\"$CASES\" }${SPEEDS:+SPEEDS=\"$SPEEDS\" }${H:+H=$H }${RS:+RS=$RS }bash $HERE/run.sh"
+  local sizes="${CASES:+CASES=\"$CASES\" }${SPEEDS:+SPEEDS=\"$SPEEDS\" }${H:+H=$H }${RS:+RS=$RS }"
+  echo "$1: LMP=\"${LMP:-lmp}\" L=${L:-default} ${sizes}bash $HERE/run.sh"
 }

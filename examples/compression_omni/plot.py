@@ -21,7 +21,8 @@ def main():
     out, speeds = sys.argv[1], sys.argv[2:]
     reference = None    # no omnidirectional fit (see above)
     dx.compression_plot(out, speeds, ["p_mean", "p_x", "p_y", "p_z"], "p_mean", "walls",
-                        "mean pressure of the six walls", "omnidirectional compression, SiO2 0.6 µm (Seizinger set), each interval's mean", reference)
+                        "mean pressure of the six walls",
+                        "omnidirectional compression, SiO2 0.6 µm (Seizinger set), each interval's mean", reference)
 
 
 if __name__ == "__main__":
