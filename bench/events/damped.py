@@ -20,7 +20,7 @@ ap.add_argument("--schemes", default="step,located")
 ap.add_argument("--tag", default="", help="suffix of the CSV name")
 args = ap.parse_args()
 sys.path.insert(0, here)
-from lmpc import Lmp    # noqa: E402
+from lmpc import Lmp, head_on    # noqa: E402
 os.makedirs(args.out, exist_ok=True)
 r, rho = 0.6e-6, 2650.0
 matfile = os.path.join(tempfile.mkdtemp(), "silicate_damped.dust")
@@ -29,16 +29,9 @@ with open(matfile, "w") as f:
 
 
 def scene(L, events, gap, v, dt):
-    half = r + 0.5 * gap
-    for c in ["units si", "atom_style sphere", "atom_modify map array", "boundary f f f", "comm_modify vel yes",
-              "region box block -4e-6 4e-6 -2e-6 2e-6 -2e-6 2e-6", "create_box 1 box",
-              f"create_atoms 1 single {-half!r} 0 0 units box", f"create_atoms 1 single {half!r} 0 0 units box",
-              f"set type 1 diameter {2 * r!r}", f"set type 1 density {rho!r}", "group a id 1", "group b id 2",
-              f"velocity a set {0.5 * v!r} 0 0 units box", f"velocity b set {-0.5 * v!r} 0 0 units box",
-              f"pair_style dust/jkr events {events} damping viscoelastic rolling no sliding no twisting no",
-              f"pair_coeff * * {matfile} sil_damped", "neighbor 5e-8 bin", "neigh_modify delay 0 every 1 check yes",
-              "fix nve all nve/sphere", f"timestep {dt!r}", "thermo 0"]:
-        L.cmd(c)
+    head_on(L, r, rho, gap, v, dt,
+            f"pair_style dust/jkr events {events} damping viscoelastic rolling no sliding no twisting no",
+            f"pair_coeff * * {matfile} sil_damped")
 
 
 L = Lmp()

@@ -16,3 +16,17 @@ _lib = lmp_lib.Lib(libpath, plugin)
 class Lmp(lmp_lib.Lmp):
     def __init__(self):
         super().__init__(_lib)
+
+
+def head_on(L, r, rho, gap, v, dt, pair_style, pair_coeff, extra=()):
+    """two equal monomers (radius r, density rho) GAP apart approaching head-on at relative speed v, with the
+    PAIR_STYLE and PAIR_COEFF lines, nve/sphere at dt, then the EXTRA commands and 'thermo 0'"""
+    half = r + 0.5 * gap
+    for c in ["units si", "atom_style sphere", "atom_modify map array", "boundary f f f", "comm_modify vel yes",
+              "region box block -4e-6 4e-6 -2e-6 2e-6 -2e-6 2e-6", "create_box 1 box",
+              f"create_atoms 1 single {-half!r} 0 0 units box", f"create_atoms 1 single {half!r} 0 0 units box",
+              f"set type 1 diameter {2 * r!r}", f"set type 1 density {rho!r}", "group a id 1", "group b id 2",
+              f"velocity a set {0.5 * v!r} 0 0 units box", f"velocity b set {-0.5 * v!r} 0 0 units box",
+              pair_style, pair_coeff, "neighbor 5e-8 bin", "neigh_modify delay 0 every 1 check yes",
+              "fix nve all nve/sphere", f"timestep {dt!r}", *extra, "thermo 0"]:
+        L.cmd(c)
