@@ -137,6 +137,7 @@ def main():
                          max_displacement_over_r=f"{dmax.max() / R0:.3g}", passed="pass" if ok else "FAIL"))
         series[label] = (ts[:, 0], ke / np.abs(un))
         print(" ".join(f"{k}={v}" for k, v in rows[-1].items()), flush=True)
+    os.makedirs(a.out, exist_ok=True)
     csv_path = os.path.join(a.out, "aggregates_at_rest.csv")
     with open(csv_path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
