@@ -28,6 +28,7 @@
 #ifndef DUSTAGG_DUST_CONTACT_EVENTS_H
 #define DUSTAGG_DUST_CONTACT_EVENTS_H
 
+#include "dust_core_booking.h"
 #include "dust_core_damping.h"
 #include "dust_core_normal.h"
 
@@ -39,11 +40,14 @@ namespace DustAgg {
 // a template argument of the kernels, chosen once per run with the law.
 template <class N> struct EventsStep : N {};
 
+// break_entry_signed: a break's whole entry below zero marks a break the step did not resolve (break_total_entry)
 template <class N> struct EventScheme {
   static constexpr bool located = true;
+  static constexpr bool break_entry_signed = N::beyond_contact;
 };
 template <class N> struct EventScheme<EventsStep<N>> {
   static constexpr bool located = false;
+  static constexpr bool break_entry_signed = false;
 };
 
 // contact-flag codes (absolute value of h[0]; the sign is the tag order)
@@ -183,6 +187,31 @@ DUST_INLINE double shadow_break_force(double u, double F_last, double U_last, do
 DUST_INLINE double creation_late_work(double F_app, double F_n, double u_half, double dt)
 {
   return 0.5 * dt * (F_app - F_n) * u_half;
+}
+
+/* The check of a break (the pair and wall styles stop the run where it is below zero; docs/pair_dust_jkr.rst,
+   "Checks").  Both schemes book U_N(delta_n) minus the work of the last half-kick of the contact force (what the
+   step removed, so the book closes).
+   Located: the break force leaves the pair with the free energy H~ - U_N(-delta_c), so the break's whole entry is the
+   adhesion loss up to the step's error; it is below zero only where that has no solution (the located impulse
+   instead).  The entry is booked over two steps, the break step and the second half-kick of the break force on the
+   next one: on a fast rebound (dt u > delta_c, the last contact state in the repulsive or well range) the break
+   force is attractive and large, the break step's share alone is negative and the whole entry positive (silicate
+   0.6 um at 4.4 m/s, T_fast/30: -0.28 and +1.11 F_c delta_c), so the check reads the whole entry, the second
+   half-kick's work predicted for the pair alone (the velocity after the first half-kick, u + J/mu):
+     break_total = break step's entry - (dt/2) F_el (u + 3 J/(2 mu)).
+   Step: there is no break force; the contact force ends inside the last window, and the entry holds that window's
+   trapezoid error, W - U_N(delta_n) ~ (dt/2) F_n u - U_N(delta_n) (F = dU/ddelta), of either sign and O(dt u F):
+   a fast rebound that leaves the repulsive or well range past -delta_c in one step books a negative entry with a
+   closing book (the scheme's first-order event error; the creation entry -U_N(delta_1) - W_1 carries the error of
+   the first window, of the opposite sign).  Not checked (break_entry_signed false), nor DMT (no adhesive range). */
+DUST_INLINE double located_break_late_work(double F_el, double J, double u, double inv_mu, double dt)
+{
+  return half_kick_work(0.5 * dt * F_el, J, u + J * inv_mu, inv_mu);
+}
+template <class Normal> DUST_INLINE double break_total_entry(double entry, double late)
+{
+  return EventScheme<Normal>::break_entry_signed ? entry - late : 0.0;
 }
 
 /* The force applied on the break step, from its elastic part F_el (stored in EVENT_SLOT): with damping, plus the

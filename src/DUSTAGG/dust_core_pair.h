@@ -58,6 +58,7 @@ struct PairContactResult {
   double u_normal;           // U_N (0 where the input asked for no energy)
   double u_tan[3];           // U_r, U_s, U_t
   double book[Book::N];      // energy booked by this evaluation (weighted)
+  double break_total;        // a break's whole entry (break_total_entry); < 0: not resolved by the step; 0: none
 };
 
 // R: the reduced radius of ra, rb (ContactScales::R); inv_r: 1/|x_a - x_b|
@@ -97,6 +98,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
   for (int k = 0; k < 3; ++k) out.f_i[k] = out.t_i[k] = out.t_j[k] = out.u_tan[k] = 0.0;
   for (int k = 0; k < Book::N; ++k) out.book[k] = 0.0;
   out.u_normal = 0.0;
+  out.break_total = 0.0;
   out.touch = false;
 
   const double *dx = in.dx, *vr = in.vij;
@@ -138,6 +140,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
     // the discrete step removed: U_N at the last state x_n = x_{n+1} - dt v_{n+1/2} (exact for velocity Verlet)
     // minus the work of the last half-kick; the tangential springs as the break's correction (below)
     double flag = 0.0;    // [events]
+    double late = 0.0;    // [events] the work of the located break force's second half-kick (next step)
     if (in.history_update) {
       const double p[3] = {dx[0] - dt * vr[0], dx[1] - dt * vr[1], dx[2] - dt * vr[2]};
       const double rp = sqrt(dot3(p, p));
@@ -163,6 +166,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
         const double J = 0.5 * dt * F;
         out.book[Book::BREAK] -= w * half_kick_work(0.5 * dt * F_el, J, u_now, inv_mu);
         if (Damping::enabled) out.book[Book::DAMP] -= w * half_kick_work(J - 0.5 * dt * F_el, J, u_now, inv_mu);
+        late = w * located_break_late_work(F_el, J, u_now, inv_mu, dt);
         for (int k = 0; k < 3; ++k) out.f_i[k] = F / r * dx[k];
         out.touch = true;    // the row is kept for one step: its flag holds phi
         flag = s * (EventFlag::BROKEN + phi);
@@ -194,6 +198,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
       }
       out.book[Book::BREAK] += w * U;
     }
+    if (in.history_update) out.break_total = break_total_entry<Normal>(out.book[Book::BREAK], late);
     // [events] a located break keeps the row one step, flagged with phi (damping: delta_{n-1} for the setup)
     if (LOCATED && flag != 0.0) h[0] = flag;
     else

@@ -48,6 +48,7 @@ struct WallContactResult {
   double f[3], t[3];     // force and torque on the particle
   double u_normal, u_tan[3];
   double book[Book::N];
+  double break_total;    // a break's whole entry (break_total_entry); < 0: not resolved by the step; 0: none
 };
 
 template <class Normal>
@@ -83,6 +84,7 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
   for (int k = 0; k < 3; ++k) out.f[k] = out.t[k] = out.u_tan[k] = 0.0;
   for (int k = 0; k < Book::N; ++k) out.book[k] = 0.0;
   out.u_normal = 0.0;
+  out.break_total = 0.0;
   out.touch = false;
   const double *nw = in.nw, *P = in.P, *x = in.x;
   const double r = in.r, dt = in.dt, inv_m = in.inv_m;
@@ -113,6 +115,7 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
   if (had && beyond && !in.glue) {
     // breaking: as pair_contact, with the wall's last position and infinite wall mass
     double flag = 0.0;    // [events]
+    double late = 0.0;    // [events] the work of the located break force's second half-kick (next step)
     if (in.history_update) {
       const NormalState last = Normal::evaluate(delta + dt * u, sc);    // state at x_n
       const double J_el = 0.5 * dt * last.force;
@@ -132,6 +135,7 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
         const double Jb = 0.5 * dt * F;    // the first half-kick now, the second one on the next step
         out.book[Book::BREAK] -= half_kick_work(0.5 * dt * F_el, Jb, u, inv_m);
         if (Damping::enabled) out.book[Book::DAMP] -= half_kick_work(Jb - 0.5 * dt * F_el, Jb, u, inv_m);
+        late = located_break_late_work(F_el, Jb, u, inv_m, dt);
         for (int d = 0; d < 3; ++d) out.f[d] = F * nw[d];
         flag = EventFlag::BROKEN + phi;
       }
@@ -161,6 +165,7 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
       }
       out.book[Book::BREAK] += U;
     }
+    if (in.history_update) out.break_total = break_total_entry<Normal>(out.book[Book::BREAK], late);
     if (LOCATED && flag != 0.0) h[0] = flag;    // [events] kept one step, flagged with phi
     else
       for (int m = 0; m < L.size; ++m) h[m] = 0.0;

@@ -510,19 +510,19 @@ template <class Normal, class Damping, class Rolling, int CH> void FixWallDust::
       in.dt = dt;
       in.history_update = history_update;
       in.glue = wl.glue;
-      const bool pending_break = flag_is_broken(h[0]);    // [events] this step books the break's second half-kick
       wall_contact<Normal, Damping, CH, Rolling>(in, wt.sc, wt.cm, wt.tp, layout, h, res);
       for (int m = 0; m < Book::N; ++m) book_acc[m] += res.book[m];
-      // booked dissipation is never negative: a break that books less than zero was not resolved by the step
-      if (Normal::beyond_contact && res.book[Book::BREAK] < 0.0 && !pending_break) {    // JKR (DMT: 0 +- O(dt), no hysteresis)
+      // booked dissipation is never negative: a located JKR break whose whole entry is below zero was not resolved
+      // by the step (break_total_entry; 0 for events step, whose entry holds its last window's error, and DMT)
+      if (res.break_total < 0.0) {
         const double dc = wt.sc.delta_c, u = fabs(dot3(in.vr, nw));
         error->one(FLERR,
                    "Fix wall/dust {}: the contact of atom {} with wall {} broke at step {} with a negative booked "
                    "energy ({:.4g} = {:.3g} F_c,w delta_c,w): its last step moved it by dt u = {:.3g} delta_c,w "
                    "(speed {:.4g}), so the time step does not resolve the adhesive range at this speed. Use "
                    "timestep <= {:.3g} (delta_c,w/(2u))",
-                   id, atom->tag[i], k + 1, update->ntimestep, res.book[Book::BREAK],
-                   res.book[Book::BREAK] / (wt.sc.Fc * dc), dt * u / dc, u, 0.5 * dc / u);
+                   id, atom->tag[i], k + 1, update->ntimestep, res.break_total,
+                   res.break_total / (wt.sc.Fc * dc), dt * u / dc, u, 0.5 * dc / u);
       }
       if (!res.touch) {
         // [events] a located break still gives its step's force (zero otherwise)

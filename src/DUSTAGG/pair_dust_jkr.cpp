@@ -612,14 +612,12 @@ template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NE
         in.wb = &wf[3 * b];
       }
 
-      const bool pending_break = flag_is_broken(h[0]);    // [events] this step books the break's second half-kick
       pair_contact<Normal, Damping, CH, Rolling>(in, sc, pair_material[ij], tp, layout, h, res);
 
       for (int k = 0; k < NBOOK; ++k) book_acc[k] += res.book[k];
-      // booked dissipation is never negative: a JKR break that books less than zero was not resolved by the step
-      // (DMT breaks at touching book 0 +- O(dt): no hysteresis)
-      if (Normal::beyond_contact && res.book[BOOK_BREAK] < 0.0 && !pending_break)
-        unresolved_break(in, sc, res.book[BOOK_BREAK], tag[a], tag[b]);
+      // booked dissipation is never negative: a located JKR break whose whole entry is below zero was not resolved
+      // by the step (break_total_entry; 0 for events step, whose entry holds its last window's error, and DMT)
+      if (res.break_total < 0.0) unresolved_break(in, sc, res.break_total, tag[a], tag[b]);
       touch[jj] = res.touch ? 1 : 0;
       if (!res.touch) continue;
       for (int k = 0; k < 3; ++k) fi[k] += res.f_i[k];

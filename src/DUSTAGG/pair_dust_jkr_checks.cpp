@@ -358,9 +358,10 @@ void PairDustJKR::check_finite()
 }
 
 /* ----------------------------------------------------------------------
-   a contact that broke with a negative booked energy (U_N at the last state minus the last half-kick work): the
-   step jumped across the adhesive range (delta_c, delta0) of the contact, so the book of that event holds the
-   step's integration error, not the hysteresis loss.  Stops the run with the state reached (docs: "Checks")
+   a contact that broke with a negative booked energy (the break's whole entry, break_total_entry in the core: U_N
+   at the last state minus the last half-kick work and both half-kicks of the located break force): the step jumped
+   across the adhesive range (delta_c, delta0) of the contact, so the book of that event holds the step's
+   integration error, not the hysteresis loss.  Stops the run with the state reached (docs: "Checks")
 ------------------------------------------------------------------------- */
 
 void PairDustJKR::unresolved_break(const PairContactInput &in, const ContactScales &sc, double booked, tagint ta,
