@@ -80,15 +80,29 @@ TEST(ChecksTest, EnergyScalarIsTheTotalWithMovingWall)
   EXPECT_NE(scalar, work);
 }
 
-// [6] a head-on impact at 1000 m/s with the README step T_fast/50: the step jumps across the adhesive range at the
-// break (12 delta_c per step), the breaking entry would be negative (-14.5 E_hyst); the run stops naming the state.
-// With a step that resolves it (dt u = delta_c/4) the entry is positive and close to E_hyst
-TEST(ChecksTest, UnresolvedBreakAtHighSpeedStops)
+// [6] a break the step does not resolve stops the run: ice monomers at 1.5 v_s with dt = T_n/2 (dtcheck warn) cross
+// the contact in two steps and would leave 5.8 times faster than they came (the break's whole entry -55 E_hyst).
+// A head-on impact at 1000 m/s with the README step T_fast/50 jumps 12.8 delta_c per step at the break: the break
+// step's share of the entry is negative (-4.2 E_hyst; the run stopped on it before), the second half-kick of the
+// located break force on the next step makes the whole entry +3.5 E_hyst, and the run goes on.  With a step that
+// resolves the break (dt u = delta_c/4) the entry is close to E_hyst
+TEST(ChecksTest, UnresolvedBreakStopsAndFastBreakRuns)
 {
+  auto l = two_monomer_setup(ice.r, ice.rho, 2e-10, 1.5 * ice.v_stick(), 0.5 * ice.period(), "dust/jkr dtcheck warn",
+                             "ice_wada2007");
+  l.push_back("neighbor 1e-7 bin");    // the pair stays in the neighbor list through the step that jumps past -delta_c
+  l.push_back("run 10 post no");
+  expect_error(l, "broke at step 2 with a negative booked energy");
+
   const double v = 1000.0;
-  auto l = two_monomer_setup(ice.r, ice.rho, 2e-10, v, 1.08e-11, "dust/jkr", "ice_wada2007");
-  l.push_back("run 40 post no");
-  expect_error(l, "broke at step 25 with a negative booked energy");
+  {
+    Lmp L;
+    L.cmds(two_monomer_setup(ice.r, ice.rho, 2e-10, v, 1.08e-11, "dust/jkr", "ice_wada2007"));
+    L.cmd("run 40 post no");
+    ASSERT_GT(L.equal("v_vr"), 0.99 * v);    // separated
+    EXPECT_GT(L.equal("c_e[3]"), 0.0);
+    EXPECT_LT(L.equal("c_e[3]") / ice.e_hyst(), 5.0);    // measured 3.5 (the fold terms 12.8 delta_c from the fold)
+  }
 
   const double dt = 0.25 * ice.scales().delta_c / v;
   Lmp L;
@@ -104,17 +118,29 @@ TEST(ChecksTest, UnresolvedBreakAtHighSpeedStops)
 // next checked step
 TEST(ChecksTest, UnresolvedWallBreakAndOverlapBeyondRadius)
 {
-  auto wall = [](double v) {
+  auto wall = [](double v, double dt = 1.09e-11, const std::string &skin = "2e-8") {
     return std::vector<std::string>{"units si", "atom_style sphere", "atom_modify map array", "boundary f f f",
                                     "comm_modify vel yes", "region box block -2e-6 2e-6 -2e-6 2e-6 -1e-6 4e-6",
                                     "create_box 1 box", "create_atoms 1 single 0 0 1.002e-7 units box",
                                     "set type 1 diameter 2e-7", "set type 1 density 1000",
-                                    "velocity all set 0 0 " + num(-v) + " units box", "pair_style dust/jkr",
-                                    "pair_coeff * * " + potentials() + " ice_wada2007", "neighbor 2e-8 bin",
+                                    "velocity all set 0 0 " + num(-v) + " units box", "pair_style dust/jkr dtcheck warn",
+                                    "pair_coeff * * " + potentials() + " ice_wada2007", "neighbor " + skin + " bin",
                                     "fix nve all nve/sphere", "fix q all dust/orient",
-                                    "fix w all wall/dust wall zlo 0.0", "timestep 1.09e-11", "run 60 post no"};
+                                    "fix w all wall/dust wall zlo 0.0", "timestep " + num(dt),
+                                    "compute e all dust/energy", "thermo 0", "run 60 post no"};
   };
-  expect_error(wall(500.0), "Fix wall/dust w: the contact of atom 1 with wall 1 broke at step 32 with a negative");
+  // dt = T_n/2 (of the pair) at 8.9 m/s: the monomer crosses the contact in two steps and would leave at 32 m/s
+  // (the break's whole entry -20.8 F_c,w delta_c,w; the skin keeps the wall within the neighbor cutoff)
+  expect_error(wall(8.9, 0.5 * ice.period(), "1e-7"),
+               "Fix wall/dust w: the contact of atom 1 with wall 1 broke at step 2 with a negative");
+  {
+    // 500 m/s at 1.09e-11 s: the break step's share is negative (the run stopped on it before), the whole entry with
+    // the located break force's second half-kick positive: the run goes on
+    Lmp L;
+    L.cmds(wall(500.0));
+    EXPECT_GT(L.equal("vz[1]"), 0.99 * 500.0);
+    EXPECT_GT(L.equal("c_e[3]"), 0.0);
+  }
   expect_error(wall(1000.0), "Fix wall/dust w: atom 1 reached the plane of wall 1 at step 13");
 
   auto l = two_monomer_setup(ice.r, ice.rho, 2e-10, 3000.0, 1e-12, "dust/jkr nancheck every", "ice_wada2007");

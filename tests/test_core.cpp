@@ -290,3 +290,70 @@ TEST(PeriodsTest, ContactPeriodsMatchDocTables)
   const double k = (NormalDMT::evaluate(sc.delta0 + h, sc).force - NormalDMT::evaluate(sc.delta0 - h, sc).force) / (2 * h);
   EXPECT_NEAR(NormalDMT::stiffness_eq(sc) / k, 1.0, 1e-8);
 }
+
+namespace {
+// two silicate monomers (r = 0.6 um, silicate_seizinger2012) head-on at u, velocity Verlet with pair_contact (normal
+// only, undamped) at dt, the contact made after (2 + phase) steps: the breaking entries of the break step and of the
+// step after it, and the check value break_total of the break step
+struct BreakBook {
+  double share, next, total;
+  int breaks;
+};
+template <class N> BreakBook head_on_break(double u, double dt, double phase)
+{
+  const double r = 0.6e-6, m = 4.0 / 3.0 * JkrConst::pi * r * r * r * 2650.0;
+  const ContactMaterial cm = mix_materials(5.4e10, 0.17, 0.020, 0, 0, 5.4e10, 0.17, 0.020, 0, 0);
+  const ContactScales sc = NormalJKR::scales(0.5 * r, cm);
+  const TangentialParams tp{};
+  const ContactLayout L{2, 2, 2, 2};    // flag and event slot only (no damping, no tangential channels)
+  const double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, w0[3] = {0, 0, 0};
+  double h[2] = {0.0, 0.0}, gap = (2.0 + phase) * dt * u;
+  double x1 = -(r + 0.5 * gap), x2 = r + 0.5 * gap, v1 = 0.5 * u, v2 = -0.5 * u, f = 0.0;
+  BreakBook b{0.0, 0.0, 0.0, 0};
+  for (int n = 0; n < 200; ++n) {
+    v1 += 0.5 * dt * f / m, v2 -= 0.5 * dt * f / m;
+    x1 += dt * v1, x2 += dt * v2;
+    PairContactInput in{};
+    in.dx[0] = x1 - x2, in.vij[0] = v1 - v2;
+    in.Ra = in.Rb = R, in.wa = in.wb = w0;
+    in.ra = in.rb = r, in.inv_mu = 2.0 / m, in.s = 1.0, in.dt = dt, in.weight = 1.0, in.history_update = true;
+    const bool pending = flag_is_broken(h[0]);    // the step after a located break: its second half-kick
+    PairContactResult res;
+    pair_contact<N, DampingNone, 0>(in, sc, cm, tp, L, h, res);
+    if (pending) b.next = res.book[Book::BREAK];
+    else if (res.book[Book::BREAK] != 0.0) b.share = res.book[Book::BREAK], b.total = res.break_total, ++b.breaks;
+    f = res.f_i[0];
+    v1 += 0.5 * dt * f / m, v2 -= 0.5 * dt * f / m;
+  }
+  return b;
+}
+}    // namespace
+
+// The check of unresolved breaks reads a break's whole entry (break_total_entry): for the located scheme the break
+// step's entry plus the second half-kick of the break force on the next step, predicted for the pair alone (for an
+// isolated pair it is the entry the next step books, to round-off: 1e-12 of F_c delta_c); for the step scheme none
+// (0: its entry holds the event error of the step, of either sign).  At 4.4 m/s and dt = T_fast/30 (3.2 delta_c per
+// step) the located share is negative in some phases and the whole entry positive in all, about E_hyst; the step
+// scheme's entry is negative in some phases (the runs these stopped: bench/events/closure.py --events step)
+TEST(EventsCoreTest, BreakCheckReadsTheWholeEntry)
+{
+  const double dt = 2.960743012556282e-09 / 30.0;    // T_fast of the pair: compute dust/scales, column 22
+  const ContactScales sc =
+      NormalJKR::scales(0.3e-6, mix_materials(5.4e10, 0.17, 0.020, 0, 0, 5.4e10, 0.17, 0.020, 0, 0));
+  const double unit = sc.Fc * sc.delta_c;
+  int located_negative_share = 0, step_negative = 0;
+  for (int k = 0; k < 8; ++k) {
+    const BreakBook a = head_on_break<NormalJKR>(4.4, dt, (k + 0.5) / 8);
+    ASSERT_EQ(a.breaks, 1);
+    EXPECT_NEAR(a.total, a.share + a.next, 1e-12 * unit) << "phase " << k;
+    EXPECT_GT(a.total, 0.5 * unit) << "phase " << k;    // measured 1.11 to 1.50 F_c delta_c (E_hyst = 0.94)
+    EXPECT_LT(a.total, 2.0 * unit) << "phase " << k;
+    if (a.share < 0.0) ++located_negative_share;
+    const BreakBook s = head_on_break<EventsStep<NormalJKR>>(4.4, dt, (k + 0.5) / 8);
+    ASSERT_EQ(s.breaks, 1);
+    EXPECT_EQ(s.total, 0.0);
+    if (s.share < 0.0) ++step_negative;
+  }
+  EXPECT_GT(located_negative_share, 0);    // measured 2 of 8
+  EXPECT_GT(step_negative, 0);             // measured 3 of 8
+}
