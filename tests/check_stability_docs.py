@@ -3,8 +3,8 @@
 # Copyright (c) 2026 the DUSTAGG developers (LICENSE)
 """The numbers of docs/Howto_stability.rst against the committed benchmark record (ctest docs_stability_record):
 the envelope table is the one bench/stability/envelope.py wrote (results/envelope_table.rst), every cell it lists
-agrees with results/envelope.csv, the claims of the text hold on the CSV (every cell up to T/50 runs, energy errors
-at T/50 within 3e-4 ... 2e-3, no NaN anywhere), and the drift table matches bench/drift/results/drift_summary.csv.
+agrees with results/envelope.csv, the claims of the text hold on the CSV (every cell up to T/20 runs, energy errors
+at T/50 within 2e-4 ... 1e-3, no NaN anywhere), and the drift table matches bench/drift/results/drift_summary.csv.
 
   check_stability_docs.py --root REPO
 """
@@ -41,15 +41,12 @@ if len(entries) * len(divs) != len(rows):
     fails.append(f"the table has {len(entries) * len(divs)} cells, the CSV {len(rows)}")
 # claims of the text
 for r in rows:
-    # "every cell runs except two at 100 m/s (1:1 and 1:10 at T/50) ... the break check stops them"
-    stopped = (float(r["v"]) == 100 and r["failure"] == "break" and
-               (float(r["ratio"]), float(r["div"])) in ((1, 50), (10, 50)))
-    if float(r["div"]) >= 50 and bool(r["failure"]) != stopped:
-        fails.append(f"text: up to T/50 only the two 100 m/s break stops, but {r['ratio']} {r['v']} T/{r['div']} "
-                     f"'{r['failure']}'")
+    # "Up to T/20 every cell runs, also at 100 m/s"
+    if float(r["div"]) >= 20 and r["failure"]:
+        fails.append(f"text: up to T/20 every cell runs, but {r['ratio']} {r['v']} T/{r['div']} '{r['failure']}'")
     if r["failure"] == "nan":
         fails.append(f"text: no NaN, but {r['ratio']} {r['v']} T/{r['div']}")
-for d, n in ((20, 6), (10, 16), (5, 20)):    # "At T/20 6 cells fail ... at T/10 16 of 20 ..., at T/5 all"
+for d, n in ((20, 0), (10, 14), (5, 20)):    # "At T/20 no cell fails; at T/10 14 of 20 ..., at T/5 all"
     got = sum(1 for r in rows if float(r["div"]) == d and r["failure"])
     if got != n:
         fails.append(f"text: {n} failures at T/{d}, CSV {got}")
@@ -58,7 +55,7 @@ if sum(1 for r in rows if r.get("then") == "lost") != 7:    # "7 cells then lose
 e1 = [float(r["energy_error"]) for r in rows if float(r["div"]) in (10, 5) and r["failure"] == "energy"]
 if not (min(e1) >= 0.01 and max(e1) <= 0.205):    # "errors of 1 to 20 % of the kinetic energy"
     fails.append(f"text: energy failures at T/10, T/5 of 1 ... 20 %, CSV {min(e1):.3g} ... {max(e1):.3g}")
-for d, lo, hi in ((50, 2e-4, 9e-4), (200, 4e-6, 6e-5)):    # the cells that run; the text rounds to one digit
+for d, lo, hi in ((50, 2e-4, 1e-3), (200, 4e-6, 6e-5)):    # the cells that run; the text rounds to one digit
     e = [float(r["energy_error"]) for r in rows if float(r["div"]) == d and not r["failure"]]
     if not (min(e) >= lo * 0.87 and max(e) <= hi * 1.15):    # one digit: 4e-6 stands for 3.5e-6 ... 4.5e-6
         fails.append(f"text: T/{d} errors {lo:g} ... {hi:g}, CSV {min(e):.2g} ... {max(e):.2g}")
