@@ -137,15 +137,18 @@ bool state_finite(Lmp &L)
 }
 }    // namespace
 
-// Beyond the stability envelope with the default checks (bench/stability: cell 1:1, 10 m/s, T/10, which the time
-// step check lets run with a warning): the run stops with a DUSTAGG error (today the unresolved break) while the
-// state is still finite, never a silent NaN
-TEST(StabilityLammpsTest, FastCollisionAtCoarseStepStopsWithDustaggError)
+// Beyond the stability envelope with the default checks (bench/stability: cell 1:1, 10 m/s, T/10 and T/5, which the
+// time step check lets run with a warning): the run goes on with an energy error of 2 to 8 % (the break check,
+// which reads a break's whole entry, finds the located breaks resolved; when it read the break step's share it
+// stopped both) or stops with a DUSTAGG error, with a finite state, never a silent NaN
+TEST(StabilityLammpsTest, FastCollisionAtCoarseStepStaysFinite)
 {
-  Lmp L;
-  const std::string msg = run_until_error(L, collision_scene(10.0, 10.0, ""), "run 1000");
-  EXPECT_NE(msg.find("Pair dust/jkr:"), std::string::npos) << "got '" << msg << "'";
-  EXPECT_TRUE(state_finite(L));
+  for (double div : {10.0, 5.0}) {
+    Lmp L;
+    const std::string msg = run_until_error(L, collision_scene(10.0, div, ""), "run 1000");
+    EXPECT_TRUE(msg.empty() || msg.find("Pair dust/jkr:") != std::string::npos) << "T/" << div << ": '" << msg << "'";
+    EXPECT_TRUE(state_finite(L)) << "T/" << div;
+  }
 }
 
 // far beyond the envelope (T/2; the energy grows 2 to 4 orders of magnitude there when the checks are off): the
