@@ -16,8 +16,9 @@ Writes closure.csv and closure.png.
 
   LMP_LIB=... PLUGIN=... python3 bench/events/closure.py [--n 50] [--divs 30,60,120] [--scenes aggregate,compression,walls]
       [--channels "sliding elastic"] [--tag NAME]      (results/closure_NAME.csv and .png; default closure.csv)
-The 2 x 2000 collision of issue 15: --n 2000 --scenes aggregate --tag aggregate2000 (2 x 2000 at 2.4 us stops at
-T_fast/30 with an unresolved break of a fragment leaving at 5 m/s, so the run covers the first 0.6 us)."""
+The 2 x 2000 collision of issue 15: --n 2000 --scenes aggregate --tag aggregate2000 (the first 0.6 us: 2 x 2000 at
+2.4 us stopped at T_fast/30 while the break check read the break step's share of a fragment's break at 5 m/s; with
+the whole entry it runs, --time 2.4e-6 --divs 30: closure 7.9e-4 located, 7.4e-4 step, 30 s each, loaded 2-core box)."""
 import argparse, csv, math, os, sys, time
 
 here = os.path.dirname(os.path.abspath(__file__))
