@@ -15,6 +15,8 @@
 
 #include "atom_kokkos.h"
 #include "atom_masks.h"
+#include "comm.h"
+#include "kokkos.h"
 #include "dust_kokkos_rows.h"
 #include "dust_contact_core.h"
 #include "memory_kokkos.h"
@@ -75,6 +77,7 @@ template <class DeviceType> typename ArrayTypes<DeviceType>::t_float_2d FixDustO
 // q(t+dt) from omega(t+dt/2), on the device (the same core function as the CPU fix)
 template <class DeviceType> void FixDustOrientKokkos<DeviceType>::post_integrate()
 {
+  Kokkos::Profiling::pushRegion("dust/orient/kk::post_integrate");    // (for Kokkos Tools: launch_counts.py)
   atomKK->sync(execution_space, datamask_read);
   k_quat.template sync<DeviceType>();
   auto q = k_quat.template view<DeviceType>();
@@ -93,11 +96,55 @@ template <class DeviceType> void FixDustOrientKokkos<DeviceType>::post_integrate
   k_quat.template modify<DeviceType>();
   // host copy for dumps and thermo output of f_ID: the quaternions change only here within a step
   if (update->ntimestep == output->next) sync_host();
+  Kokkos::Profiling::popRegion();
+}
+
+// the ghosts' quaternions: on one rank from their owned atoms (ghosts_from_owners), else by the forward
+// communication (FixDustOrient::pre_force)
+template <class DeviceType> void FixDustOrientKokkos<DeviceType>::pre_force(int vflag)
+{
+  Kokkos::Profiling::pushRegion("dust/orient/kk::pre_force");
+  if (!ghosts_from_owners()) FixDustOrient::pre_force(vflag);
+  Kokkos::Profiling::popRegion();
+}
+
+// On one rank every ghost is a periodic image of an owned atom, the one the atom map gives for its tag (the lowest
+// local index of a tag: Atom::map_set, AtomKokkos::map_set_device), and a quaternion is the same in every image.
+// One kernel copies the owners' quaternions to the ghosts: the values the forward communication sends, without its
+// two kernels and two fences per swap (CommKokkos::forward_comm_device).  Where that communication would run on the
+// host (a host execution space, or 'comm no'), it also carries omega (pack_forward_comm), and so does this copy.
+// Needs an atom map array; otherwise, and on several ranks, the forward communication runs.
+template <class DeviceType> bool FixDustOrientKokkos<DeviceType>::ghosts_from_owners()
+{
+  if (comm->nprocs > 1 || atom->map_style != Atom::MAP_ARRAY) return false;
+  const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
+  if (nall == nlocal) return true;    // no ghosts
+  const bool with_omega = (execution_space == Host) || lmp->kokkos->forward_fix_comm_classic;
+  atomKK->sync(execution_space, TAG_MASK | (with_omega ? OMEGA_MASK : EMPTY_MASK));
+  atomKK->k_map_array.template sync<DeviceType>();
+  k_quat.template sync<DeviceType>();
+  auto q = k_quat.template view<DeviceType>();
+  auto omega = atomKK->k_omega.template view<DeviceType>();
+  auto tag = atomKK->k_tag.template view<DeviceType>();
+  auto map = atomKK->k_map_array.template view<DeviceType>();
+  Kokkos::parallel_for(
+      Kokkos::RangePolicy<DeviceType>(nlocal, nall), KOKKOS_LAMBDA(const int j) {
+        const int i = map(tag(j));
+        if (i < 0) return;    // (every ghost's tag is mapped on one rank)
+        for (int k = 0; k < 4; ++k) q(j, k) = q(i, k);
+        if (with_omega)
+          for (int k = 0; k < 3; ++k) omega(j, k) = omega(i, k);
+      });
+  k_quat.template modify<DeviceType>();
+  if (with_omega) atomKK->modified(execution_space, OMEGA_MASK);
+  return true;
 }
 
 template <class DeviceType> void FixDustOrientKokkos<DeviceType>::sync_host()
 {
+  Kokkos::Profiling::pushRegion("dust/orient/kk::sync_host");
   k_quat.sync_host();
+  Kokkos::Profiling::popRegion();
 }
 
 template <class DeviceType> void *FixDustOrientKokkos<DeviceType>::extract(const char *str, int &dim)

@@ -33,6 +33,7 @@ template <class DeviceType> class FixDustOrientKokkos : public FixDustOrient, pu
   ~FixDustOrientKokkos() override;
   void post_constructor() override;
   void post_integrate() override;
+  void pre_force(int) override;
   void sync_host() override;
   void *extract(const char *, int &) override;
 
@@ -57,6 +58,9 @@ template <class DeviceType> class FixDustOrientKokkos : public FixDustOrient, pu
   DAT::tdual_float_2d k_quat;
   // device view, current after pre_force (ghosts included)
   typename AT::t_float_2d device_quat();
+
+ private:
+  bool ghosts_from_owners();    // one rank: the ghosts' quaternions copied from their owned atoms in one kernel
 };
 
 }    // namespace LAMMPS_NS

@@ -49,6 +49,9 @@ FixWallDustKokkos<DeviceType>::FixWallDustKokkos(LAMMPS *lmp, int narg, char **a
   d_book = Kokkos::View<double[DustAgg::Book::N], DeviceType>("wall/dust/kk:book");
   d_last = Kokkos::View<double[DustKK::WALL_LAST], DeviceType>("wall/dust/kk:last");
   d_prev = Kokkos::View<double[3 * DustKK::MAXWALL], DeviceType>("wall/dust/kk:prev");
+  h_book = Kokkos::create_mirror_view(d_book);
+  h_last = Kokkos::create_mirror_view(d_last);
+  h_prev = Kokkos::create_mirror_view(d_prev);
 }
 
 // restart files carry the CPU style name, so that kk and CPU styles read each other's: per-atom restart data
@@ -103,13 +106,13 @@ template <class DeviceType> void FixWallDustKokkos<DeviceType>::restart(char *bu
 
 template <class DeviceType> void FixWallDustKokkos<DeviceType>::post_force(int)
 {
+  Kokkos::Profiling::pushRegion("wall/dust/kk::post_force");    // (for Kokkos Tools: launch_counts.py)
   if (!update->setupflag) update_walls();
   atomKK->sync(execution_space, datamask_read);
   if (prev_pending) {
-    auto h = Kokkos::create_mirror_view(d_prev);
     for (int k = 0; k < nwall; ++k)
-      for (int d = 0; d < 3; ++d) h(3 * k + d) = walls[k].force_rank_prev[d];
-    Kokkos::deep_copy(d_prev, h);
+      for (int d = 0; d < 3; ++d) h_prev(3 * k + d) = walls[k].force_rank_prev[d];
+    Kokkos::deep_copy(d_prev, h_prev);
     prev_pending = false;
   }
   dispatch_laws(pair->normal(), pair->damping(), pair->rolling(), events_mode, [&](auto n, auto d, auto r) {
@@ -117,6 +120,7 @@ template <class DeviceType> void FixWallDustKokkos<DeviceType>::post_force(int)
   });
   atomKK->modified(execution_space, datamask_modify);
   ++nlaunch;
+  Kokkos::Profiling::popRegion();
 }
 
 // the last step's wall forces (summed over ranks), contact counts and this rank's energies, once per step;
@@ -125,8 +129,11 @@ template <class DeviceType> void FixWallDustKokkos<DeviceType>::sync_output()
 {
   if (nlaunch_synced == nlaunch) return;
   nlaunch_synced = nlaunch;
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_last);
-  auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_prev);
+  Kokkos::Profiling::pushRegion("wall/dust/kk::sync_output");
+  Kokkos::deep_copy(h_last, d_last);
+  Kokkos::deep_copy(h_prev, d_prev);
+  const auto &h = h_last;
+  const auto &hp = h_prev;
   std::vector<double> sum(4 * nwall);
   for (int k = 0; k < 4 * nwall; ++k) sum[k] = h(k);
   MPI_Allreduce(MPI_IN_PLACE, sum.data(), 4 * nwall, MPI_DOUBLE, MPI_SUM, world);
@@ -138,13 +145,17 @@ template <class DeviceType> void FixWallDustKokkos<DeviceType>::sync_output()
     walls[k].ncontact = (int) lround(sum[4 * k + 3]);
   }
   for (int m = 0; m < 4; ++m) energy[m] = h(4 * DustKK::MAXWALL + m);
+  Kokkos::Profiling::popRegion();
 }
 
+// (the clearing is queued on the device, without the fences of the synchronous scalar deep_copy)
 template <class DeviceType> void FixWallDustKokkos<DeviceType>::flush_book(double *book)
 {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_book);
-  for (int k = 0; k < DustAgg::Book::N; ++k) book[k] += h(k);
-  Kokkos::deep_copy(d_book, 0.0);
+  Kokkos::Profiling::pushRegion("wall/dust/kk::flush_book");
+  Kokkos::deep_copy(h_book, d_book);
+  for (int k = 0; k < DustAgg::Book::N; ++k) book[k] += h_book(k);
+  Kokkos::deep_copy(DeviceType(), d_book, 0.0);
+  Kokkos::Profiling::popRegion();
 }
 
 /* ---------------------------------------------------------------------- */

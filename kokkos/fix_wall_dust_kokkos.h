@@ -84,6 +84,10 @@ class FixWallDustKokkos : public FixWallDust, public KokkosBase, public DustBook
   Kokkos::View<double[DustAgg::Book::N], DeviceType> d_book;      // unflushed share of the book
   Kokkos::View<double[DustKK::WALL_LAST], DeviceType> d_last;     // the last step's sums
   Kokkos::View<double[3 * DustKK::MAXWALL], DeviceType> d_prev;   // last force on the particles, per wall (wall work)
+  // host copies of d_book, d_last, d_prev (kept: a temporary mirror costs an allocation and a global fence when freed)
+  typename Kokkos::View<double[DustAgg::Book::N], DeviceType>::HostMirror h_book;
+  typename Kokkos::View<double[DustKK::WALL_LAST], DeviceType>::HostMirror h_last;
+  typename Kokkos::View<double[3 * DustKK::MAXWALL], DeviceType>::HostMirror h_prev;
 
  private:
   FixDustOrientKokkos<DeviceType> *fix_orientKK;

@@ -42,6 +42,10 @@ template <class DeviceType, class Normal, class Damping, class Rolling, int CH> 
   double h[6];      // box shape (orthogonal: h[0..2] = box lengths, h[3..5] = 0), as Domain::unmap uses it
   bool twist_inelastic, history_update;
   double dt;
+  // the book, the last step's sums and the last force on the particles, updated from the step's sums in final()
+  Kokkos::View<double[Book::N], DeviceType> book;
+  Kokkos::View<double[WALL_LAST], DeviceType> last;
+  Kokkos::View<double[3 * MAXWALL], DeviceType> prev;
 
   KOKKOS_INLINE_FUNCTION void init(value_type &a) const
   {
@@ -50,6 +54,29 @@ template <class DeviceType, class Normal, class Damping, class Rolling, int CH> 
   KOKKOS_INLINE_FUNCTION void join(value_type &a, const value_type &b) const
   {
     for (int k = 0; k < WALL_ACC; ++k) a.v[k] += b.v[k];
+  }
+  // once, on the step's sums (Kokkos calls it on one thread after the reduction, also for an empty range): the work
+  // of moving walls (trapezoid over the step, as FixWallDust::eval), the book and the last sums.  Here instead of a
+  // second one-thread kernel: one launch per step less
+  KOKKOS_INLINE_FUNCTION void final(value_type &acc) const
+  {
+    const double *a = acc.v;
+    double work = 0.0;
+    for (int k = 0; k < nwall; ++k) {
+      const double *fs = a + Book::N + 4 + 4 * k;
+      if (history_update)
+        work -= 0.5 * dt *
+            ((prev(3 * k) + fs[0]) * steps.w[k].vw[0] + (prev(3 * k + 1) + fs[1]) * steps.w[k].vw[1] +
+             (prev(3 * k + 2) + fs[2]) * steps.w[k].vw[2]);
+      for (int d = 0; d < 3; ++d) {
+        prev(3 * k + d) = fs[d];
+        last(4 * k + d) = -fs[d];    // force on the wall
+      }
+      last(4 * k + 3) = fs[3];
+    }
+    for (int m = 0; m < 4; ++m) last(4 * MAXWALL + m) = a[Book::N + m];
+    for (int m = 0; m < Book::N; ++m) book(m) += a[m];
+    book(Book::WALL_WORK) += work;
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type &acc) const
@@ -188,37 +215,13 @@ void FixWallDustKokkos<DeviceType>::launch()
   fu.history_update = history_update;
   fu.dt = dt;
 
-  auto acc = d_acc;
-  Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType>(0, atom->nlocal), fu, acc);
-  k_whist.template modify<DeviceType>();
+  fu.book = d_book;
+  fu.last = d_last;
+  fu.prev = d_prev;
 
-  // one thread: the work of moving walls (trapezoid over the step, as FixWallDust::eval), book, last sums
-  auto book = d_book;
-  auto last = d_last;
-  auto prev = d_prev;
-  const WallSteps steps = fu.steps;
-  const int nw = nwall;
-  const double step = dt;
-  Kokkos::parallel_for(
-      Kokkos::RangePolicy<DeviceType>(0, 1), KOKKOS_LAMBDA(const int) {
-        const double *a = acc().v;
-        double work = 0.0;
-        for (int k = 0; k < nw; ++k) {
-          const double *fs = a + DustAgg::Book::N + 4 + 4 * k;
-          if (history_update)
-            work -= 0.5 * step *
-                ((prev(3 * k) + fs[0]) * steps.w[k].vw[0] + (prev(3 * k + 1) + fs[1]) * steps.w[k].vw[1] +
-                 (prev(3 * k + 2) + fs[2]) * steps.w[k].vw[2]);
-          for (int d = 0; d < 3; ++d) {
-            prev(3 * k + d) = fs[d];
-            last(4 * k + d) = -fs[d];    // force on the wall
-          }
-          last(4 * k + 3) = fs[3];
-        }
-        for (int m = 0; m < 4; ++m) last(4 * MAXWALL + m) = a[DustAgg::Book::N + m];
-        for (int m = 0; m < DustAgg::Book::N; ++m) book(m) += a[m];
-        book(DustAgg::Book::WALL_WORK) += work;
-      });
+  // one launch: the reduction's final() books the step (the reduced sums stay on the device, d_acc)
+  Kokkos::parallel_reduce(Kokkos::RangePolicy<DeviceType>(0, atom->nlocal), fu, d_acc);
+  k_whist.template modify<DeviceType>();
 }
 
 }    // namespace LAMMPS_NS

@@ -9,6 +9,7 @@
 #include "atom_kokkos.h"
 #include "atom_masks.h"
 #include "comm.h"
+#include "compute.h"
 #include "dust_lammps.h"
 #include "error.h"
 #include "fix_dust_book.h"
@@ -25,13 +26,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace DustAgg;
 
 template <class DeviceType>
 PairDustJKRKokkos<DeviceType>::PairDustJKRKokkos(LAMMPS *lmp)  :
-    PairDustJKR(lmp), fix_historyKK(nullptr), fix_orientKK(nullptr), neighflag(0)
+    PairDustJKR(lmp), fix_historyKK(nullptr), fix_orientKK(nullptr), neighflag(0), pvector_read(true)
 {
   kokkosable = 1;
   atomKK = (AtomKokkos *) atom;
@@ -39,6 +41,7 @@ PairDustJKRKokkos<DeviceType>::PairDustJKRKokkos(LAMMPS *lmp)  :
   datamask_read = X_MASK | V_MASK | OMEGA_MASK | F_MASK | TORQUE_MASK | TYPE_MASK | TAG_MASK | RMASS_MASK | RADIUS_MASK;
   datamask_modify = F_MASK | TORQUE_MASK;
   d_book = Kokkos::View<double[DustAgg::Book::N], DeviceType>("dust/jkr/kk:book");
+  h_book = Kokkos::create_mirror_view(d_book);
 }
 
 template <class DeviceType> PairDustJKRKokkos<DeviceType>::~PairDustJKRKokkos() {}
@@ -99,6 +102,12 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::init_style()
     }
   Kokkos::deep_copy(d_scales, h_scales);
 
+  // compute pair is the only reader of pvector; fix DUST/BOOK flushes the device book itself whenever the book is
+  // read (compute dust/energy, restart files, extract), so without a compute pair energy steps leave it on the device
+  pvector_read = false;
+  for (const auto *c : modify->get_compute_list())
+    if (strcmp(c->style, "pair") == 0) pvector_read = true;
+
   // orientations from the device view of fix dust/orient/kk; a host fix dust/orient is copied every step
   fix_orientKK = dynamic_cast<FixDustOrientKokkos<DeviceType> *>(fix_orient);
   if (channels && !fix_orientKK && comm->me == 0)
@@ -107,11 +116,15 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::init_style()
 }
 
 // the device share of the book into the host book (called by fix DUST/BOOK before it is read)
+// (a host mirror kept from the constructor: a temporary one costs an allocation and, when it is freed, a global
+// fence; the clearing is queued on the device without the fences of the synchronous scalar deep_copy)
 template <class DeviceType> void PairDustJKRKokkos<DeviceType>::flush_book(double *book)
 {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d_book);
-  for (int k = 0; k < DustAgg::Book::N; ++k) book[k] += h(k);
-  Kokkos::deep_copy(d_book, 0.0);
+  Kokkos::Profiling::pushRegion("dust/jkr/kk::flush_book");
+  Kokkos::deep_copy(h_book, d_book);
+  for (int k = 0; k < DustAgg::Book::N; ++k) book[k] += h_book(k);
+  Kokkos::deep_copy(DeviceType(), d_book, 0.0);
+  Kokkos::Profiling::popRegion();
 }
 
 // single() (PairDustJKR::single) finds the pair's history here: the base class reads the host list and history
@@ -167,6 +180,7 @@ template <class DeviceType> bool PairDustJKRKokkos<DeviceType>::live_contacts(st
 
 template <class DeviceType> void PairDustJKRKokkos<DeviceType>::compute(int eflag_in, int vflag_in)
 {
+  Kokkos::Profiling::pushRegion("dust/jkr/kk::compute");    // (for Kokkos Tools: bench/kokkos/launch_counts.py)
   ev_init(eflag_in, vflag_in, 0);
   if (eflag_atom || vflag_atom) error->all(FLERR, "Pair style dust/jkr/kk has no per-atom energy or virial yet");
   host_copy_current = false;    // single()'s host copies
@@ -192,10 +206,11 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::compute(int efla
     this->template launch_channels<decltype(n), decltype(d), decltype(r)>();
   });
   // compute pair reads pvector on the steps that tally energies
-  if (evflag) {
+  if (evflag && pvector_read) {
     flush_book(fix_book->book);
     for (int k = 0; k < NBOOK; ++k) pvector[k] = fix_book->book[k];
   }
+  Kokkos::Profiling::popRegion();
 }
 
 namespace LAMMPS_NS {

@@ -67,6 +67,7 @@ template <class DeviceType> class PairDustJKRKokkos : public PairDustJKR, public
   typename ArrayTypes<DeviceType>::t_float_2d d_quat;
   DAT::tdual_float_2d k_quat_copy;    // only when fix dust/orient is a host style
   Kokkos::View<double[DustAgg::Book::N], DeviceType> d_book;    // this rank's unflushed share of the book
+  typename Kokkos::View<double[DustAgg::Book::N], DeviceType>::HostMirror h_book;    // its host copy (flush_book)
 
   // per (normal, damping, rolling) law: the kernels over the channel bits (pair_dust_jkr_kokkos_impl.h); public, as
   // nvcc requires of functions that hold device lambdas
@@ -80,6 +81,7 @@ template <class DeviceType> class PairDustJKRKokkos : public PairDustJKR, public
   FixNeighHistoryKokkos<DeviceType> *fix_historyKK;
   FixDustOrientKokkos<DeviceType> *fix_orientKK;
   int neighflag;
+  bool pvector_read;    // a compute pair exists: pvector (this rank's book) is brought up to date on energy steps
   // single() runs on the host (compute pair/local): host copies of the device list, made at the first call after
   // each compute() (every step and every setup), with the history and the orientations synchronized at the same
   // time.  (Neighbor::ncalls counts decisions, not builds: a key of step and ncalls kept a stale copy over a

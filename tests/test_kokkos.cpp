@@ -271,6 +271,28 @@ KOKKOS_TEST(SmallClusters)
 #endif
 }
 
+// compute pair's vector is the book (the dissipation channels; pair dust/jkr page).  The kk pair brings its device
+// book to the host for it on energy steps only where a compute pair exists (without one, energy steps leave the
+// book on the device until fix DUST/BOOK reads it): with one, the vector must be the CPU style's
+KOKKOS_TEST(ComputePairReadsDeviceBook)
+{
+#ifdef DUSTAGG_KOKKOS
+  Spec sp{clusters(3, "off")};
+  sp.scene.push_back("compute P all pair dust/jkr");
+  for (int k = 1; k <= DustAgg::Book::N; ++k) sp.extra.push_back("c_P[" + std::to_string(k) + "]");
+  const Trace cpu = run_trace(sp, {});
+  const Trace kk = run_trace(sp, KK);
+  double booked = 0.0;
+  for (size_t k = 0; k < cpu.extra.size(); ++k) {
+    booked += std::fabs(cpu.extra[k]);
+    // as the energies in compare(): relative 1e-9 (the book sums contacts in another order), floor 1e-6 E_kin(0)
+    EXPECT_NEAR(kk.extra[k], cpu.extra[k], 1e-9 * std::max(std::fabs(cpu.extra[k]), 1e-6 * cpu.scale))
+        << "c_P[" << k + 1 << "]";
+  }
+  EXPECT_GT(booked, 1e-3 * cpu.scale);    // the collision booked energy (creations, breaks, inelastic events)
+#endif
+}
+
 // two 512-monomer clusters (1024 monomers), all channels, inelastic events
 KOKKOS_TEST(LargeClusters)
 {

@@ -91,10 +91,10 @@ def column(cat, name):
             else "launches_scan"
     if cat == "deep_copy":
         dst, src = (x.strip() for x in name.split(" : ")[0].split("<-"))
-        if dst == src:
+        dh, sh = ("Host" in dst), ("Host" in src)    # Host, CudaHostPinned, ... against Cuda, CudaUVM, HIP, ...
+        if dst == src or (dh and sh):
             return "deep_copies_same_space"
-        return "deep_copies_d2h" if dst.startswith("Host") else "deep_copies_h2d" if src.startswith("Host") \
-            else "deep_copies_d2d"
+        return "deep_copies_d2h" if dh and not sh else "deep_copies_h2d" if sh and not dh else "deep_copies_d2d"
     if cat == "fence":
         if "Kokkos Profile Tool Fence" in name:
             return None
