@@ -319,6 +319,22 @@ KOKKOS_TEST(Wall)
 #endif
 }
 
+// the wall moving towards the cluster (vel): its work (c_e[13], the trapezoid over each step, compute dust/energy
+// page), which fix wall/dust/kk books on the device after each step's reduction, must be the CPU fix's
+KOKKOS_TEST(MovingWallWork)
+{
+#ifdef DUSTAGG_KOKKOS
+  Spec sp{wall_scene()};
+  for (auto &c : sp.scene)
+    if (c.rfind(WALL_FIX, 0) == 0) c += " vel " + num(0.5 * ice.v_stick()) + " 0 0";
+  sp.extra = {"f_w[1][1]", "f_w[1][4]"};
+  const Trace cpu = run_trace(sp, {});
+  const Trace kk = run_trace(sp, KK);
+  compare("cluster on a moving wall", cpu, kk, 1e-8);
+  EXPECT_LT(cpu.energy[12], -1e-3 * cpu.scale);    // the wall put energy in (minus its work, negative)
+#endif
+}
+
 // the same across a periodic boundary parallel to the wall (fix wall/dust/kk unwraps along the plane as the CPU fix)
 KOKKOS_TEST(WallPeriodicAlongPlane)
 {
