@@ -17,41 +17,27 @@ Writes compression.csv (every sample), compression.png and, with --rows, the che
 
   python3 plot.py OUTDIR --modes "uni omni periodic" --speeds "0.1 0.5 2" [--png DIR] [--rows rows.csv]
 """
-import argparse
 import csv
 import math
 import os
+import sys
 
-PM, DELTA, PHI1, PHI2 = 13.0e3, 0.58, 0.12, 0.58    # Guettler et al. 2009 / Geretshauser et al. 2010
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import dustagg_examples as dx  # noqa: E402
+
+guettler = dx.guettler                              # Guettler et al. 2009 / Geretshauser et al. 2010
 PHI_MAX = 0.74                                      # Tatsuuma et al. 2023
 FACTOR = 3.0    # tolerance on a pressure: a factor 3 either way (one small cake, one seed; the lab fit scatters)
 PHI_CHECK = (0.25, 0.30)
-
-
-def guettler(phi):
-    return PM * ((PHI2 - PHI1) / (PHI2 - phi) - 1.0) ** (DELTA * math.log(10.0)) if PHI1 < phi < PHI2 else float("nan")
 
 
 def tatsuuma(phi, eroll, r0):
     return eroll / r0 ** 3 * (1.0 / phi - 1.0 / PHI_MAX) ** -3
 
 
-def results(path):
-    out = {}
-    for line in open(path):
-        w = line.split()
-        if w and w[0] == "RESULT:":
-            d = dict(zip(w[1::2], w[2::2]))
-            out.update(d)
-    return out
-
-
 def read_dat(path):
     rows = []
-    for line in open(path):
-        if line.startswith("#") or not line.strip():
-            continue
-        w = line.split()
+    for w in dx.data_lines(path):
         step, t, phi, p, nc, er, es, et = w[:8]
         pf, pl = (float(w[8]), float(w[9])) if len(w) >= 10 else (float("nan"), float("nan"))
         rows.append(dict(step=int(step), time=float(t), phi=float(phi), p=float(p), contacts=int(float(nc)),
@@ -67,13 +53,10 @@ def p_at(rows, phi, half=0.01, key="p"):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("out")
+    ap = dx.plot_args(__doc__, "folder of compression.png (default: OUTDIR)")
     ap.add_argument("--modes", default="uni omni periodic")
     ap.add_argument("--speeds", default="0.1 0.5 2")
     ap.add_argument("--diag", default="none", help="SPEED:WALLSLIDE of the omni diagnostic run, or none")
-    ap.add_argument("--png", default=None, help="folder of compression.png (default: OUTDIR)")
-    ap.add_argument("--rows", default=None)
     a = ap.parse_args()
     modes, speeds = a.modes.split(), a.speeds.split()
     data, info = {}, {}
@@ -81,7 +64,7 @@ def main():
         for v in speeds:
             name = f"{m}_v{v}"
             data[(m, v)] = read_dat(os.path.join(a.out, name + ".dat"))
-            info[(m, v)] = results(os.path.join(a.out, f"log.{name}.lammps"))
+            info[(m, v)] = dx.results(os.path.join(a.out, f"log.{name}.lammps"))
     diag = None
     if a.diag != "none" and "omni" in modes:
         dv, dws = a.diag.split(":")
@@ -97,9 +80,7 @@ def main():
                 w.writerow([m, v, r["step"], r["time"], r["phi"], r["p"], r["contacts"], r["E_roll"], r["E_slide"],
                             r["E_twist"], r["p_floor"], r["p_lateral"]])
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = dx.pyplot()
     fig, axs = plt.subplots(1, len(modes), figsize=(6.0 * len(modes), 4.6), squeeze=False)
     for ax, m in zip(axs[0], modes):
         i0 = info[(m, speeds[0])]
@@ -126,10 +107,7 @@ def main():
         ax.set_xlim(0.1, 0.5)
         ax.set_ylim(1e1, 1e7)
         ax.legend(fontsize=7, loc="upper left")
-    fig.tight_layout()
-    png = os.path.join(a.png or a.out, "compression.png")
-    fig.savefig(png, dpi=120)
-    print(f"plot.py: wrote {png} and {os.path.join(a.out, 'compression.csv')}")
+    dx.save_png(fig, a.png or a.out, "compression.png", f" and {os.path.join(a.out, 'compression.csv')}")
 
     if not a.rows:
         return
@@ -236,11 +214,7 @@ def main():
             row(f"omni pressure at phi={phi}, wall {diag[0]} m/s, monomer-wall sliding stiffness x {diag[1]} [Pa]",
                 f"{p:.4g}", f"{tatsuuma(phi, eroll, r0):.4g}", "-",
                 "Tatsuuma et al. 2023 (diagnostic: the friction of the side walls)", "INFO")
-    with open(a.rows, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["experiment", "quantity", "measured", "reference", "tolerance", "source", "pass"])
-        w.writerows(rows)
-    print(f"plot.py: wrote {a.rows} ({len(rows)} rows)")
+    dx.write_rows(a.rows, rows)
 
 
 if __name__ == "__main__":

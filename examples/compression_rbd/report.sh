@@ -9,15 +9,14 @@
 set -euo pipefail
 [ $# -eq 1 ] || { echo "usage: LMP=... PLUGIN=... bash report.sh OUTDIR" >&2; exit 2; }
 HERE=$(cd "$(dirname "$0")" && pwd)
+. "$HERE/../common/report_preamble.sh"
 if [ "${DUSTAGG_FULL:-0}" = 1 ]; then
-  root=$( [ "$(id -u)" = 0 ] && echo "--allow-run-as-root --oversubscribe " || true)
-  export L=60 SPEEDS="0.1 0.3 1" LMP="mpirun $root-np ${DUSTAGG_NP:-4} ${LMP:-lmp}"
+  export L=60 SPEEDS="0.1 0.3 1" LMP="$(dustagg_mpi_lmp)"
 fi
 if [ "${DUSTAGG_DRY_RUN:-0}" = 1 ]; then
   DRY_RUN=1 PLUGIN=${PLUGIN:-unset} LMP=${LMP:-lmp} bash "$HERE/run.sh"; exit 0
 fi
-mkdir -p "$1"; D=$(cd "$1" && pwd)
-OUT="$D/compression_run" ROWS="$D/rows.csv" PNG="$D" bash "$HERE/run.sh"
+dustagg_report_run_sh "$1" compression
 cat > "$D/notes.md" <<NOTE
 examples/compression_rbd/run.sh: an RBD cake of silicate_seizinger2012 (r0 = 0.6 um, viscoelastic damping), edge
 L = ${L:-20} r0, the layer within 20 r0 of the deposition floor and the loose top cut away; compressed uni

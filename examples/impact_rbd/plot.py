@@ -12,49 +12,32 @@ Writes impact.csv (every sample), impact_summary.csv, impact.png and, with --row
 
   python3 plot.py OUTDIR --speeds "0.5 1 2" [--png DIR] [--rows rows.csv]
 """
-import argparse
 import csv
 import math
 import os
+import sys
 
-PM, DELTA, PHI1, PHI2 = 13.0e3, 0.58, 0.12, 0.58    # Guettler et al. 2009 / Geretshauser et al. 2010
-
-
-def guettler(phi):
-    return PM * ((PHI2 - PHI1) / (PHI2 - phi) - 1.0) ** (DELTA * math.log(10.0))
-
-
-def results(path):
-    out = {}
-    for line in open(path):
-        w = line.split()
-        if w and w[0] == "RESULT:":
-            out.update(dict(zip(w[1::2], w[2::2])))
-    return out
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+import dustagg_examples as dx  # noqa: E402
 
 
 def read_dat(path):
     rows = []
-    for line in open(path):
-        if line.startswith("#") or not line.strip():
-            continue
-        t, z, vz, d, fz, eks, ek, e = map(float, line.split())
+    for w in dx.data_lines(path):
+        t, z, vz, d, fz, eks, ek, e = map(float, w)
         rows.append(dict(time=t, z=z, vz=vz, depth=d, fz=fz, Ek_sphere=eks, Ek=ek, E=e))
     return rows
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("out")
+    ap = dx.plot_args(__doc__)
     ap.add_argument("--speeds", default="0.25 0.5 1")
-    ap.add_argument("--png", default=None)
-    ap.add_argument("--rows", default=None)
     a = ap.parse_args()
     speeds = a.speeds.split()
     runs = []
     for v in speeds:
         name = f"v{v}"
-        info = results(os.path.join(a.out, f"log.{name}.lammps"))
+        info = dx.results(os.path.join(a.out, f"log.{name}.lammps"))
         rows = read_dat(os.path.join(a.out, name + ".dat"))
         dmax = max(r["depth"] for r in rows)
         m, Rs = float(info["msphere"]), float(info["Rs"])
@@ -76,9 +59,7 @@ def main():
             w.writerow([r["v"], f"{r['dmax']:.5e}", f"{r['dmax'] / r['Rs']:.4f}", f"{r['yeff']:.4g}",
                         int(r["stopped"]), r["phi0"], r["N"]])
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = dx.pyplot()
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.6))
     for r in runs:
         ax[0].plot([s["time"] * 1e6 for s in r["rows"]], [s["depth"] / r["Rs"] for s in r["rows"]], "-", lw=1,
@@ -97,17 +78,14 @@ def main():
     ax[1].set_xlabel("impact speed [m/s]")
     ax[1].set_ylabel("largest depth / sphere radius")
     ax[1].legend(fontsize=8)
-    fig.tight_layout()
-    png = os.path.join(a.png or a.out, "impact.png")
-    fig.savefig(png, dpi=120)
-    print(f"plot.py: wrote {png}, impact.csv and impact_summary.csv")
+    dx.save_png(fig, a.png or a.out, "impact.png", ", impact.csv and impact_summary.csv")
     if not a.rows:
         return
     rows = []
     for r in runs:
         rows.append(["impact", f"largest penetration depth at {r['v']:g} m/s [R_s]", f"{r['dmax'] / r['Rs']:.4g}", "-",
                      "-", "run" + ("" if r["stopped"] else " (sphere had not come to rest at tmax)"), "INFO"])
-        ref = guettler(r["phi0"])
+        ref = dx.guettler(r["phi0"])
         rows.append(["impact", f"effective strength m v^2/(2 pi R_s D^2) at {r['v']:g} m/s [Pa]", f"{r['yeff']:.4g}",
                      f"{ref:.4g}", "-", f"Guettler et al. 2009 static fit at phi0={r['phi0']:.3f}", "INFO"])
     inc = all(b["dmax"] > a_["dmax"] for a_, b in zip(runs, runs[1:]))
@@ -117,11 +95,7 @@ def main():
         slope = math.log(runs[-1]["dmax"] / runs[0]["dmax"]) / math.log(runs[-1]["v"] / runs[0]["v"])
         rows.append(["impact", "exponent of largest depth against speed", f"{slope:.3g}", "1", "-",
                      "constant-strength energy balance (a strength growing with compaction gives less)", "INFO"])
-    with open(a.rows, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["experiment", "quantity", "measured", "reference", "tolerance", "source", "pass"])
-        w.writerows(rows)
-    print(f"plot.py: wrote {a.rows} ({len(rows)} rows)")
+    dx.write_rows(a.rows, rows)
 
 
 if __name__ == "__main__":
