@@ -143,6 +143,16 @@ DUST_INLINE double zeta_minus_half(double a)
       1.0 / (9216.0 * x2 * x2 * rx);
 }
 
+/* The singular part of H~ - E at the last contact sample before a fold, in closed form (the unresolved break's
+   H~, below): with the samples e_j = w dt (phi + j) of the path, the trapezoid errors of the integral of A e^{1/2}
+   summed from far (where the smooth relation holds) to the last sample are A (w dt)^{3/2} [(2/3) phi^{3/2} -
+   phi^{1/2}/2 + zeta(-1/2, phi)] beyond the smooth k u^2 dt^2/12 term, whose k = A/(2 e^{1/2}) diverges there. */
+DUST_INLINE double fold_shadow_energy(double A, double wdt, double phi)
+{
+  const double rp = sqrt(phi);
+  return A * wdt * sqrt(wdt) * ((2.0 / 3.0) * phi * rp - 0.5 * rp + zeta_minus_half(phi));
+}
+
 /* The fold-aware located break force (the fallback of shadow_break_force): (phi - 1/2) F(-delta_c), the impulse
    beyond the dt F_{n-1} of the last step, minus the error of the midpoint sums of A e^{1/2} over the last
    windows, A (w dt)^{1/2} dt zeta(-1/2, phi) (e_j = w dt (phi + j)). */
@@ -157,19 +167,19 @@ DUST_INLINE double break_force(double phi, double F_break, double A, double wdt)
    u_{n-1/2}, F_{n-1}) (the scheme is time-reversible: u_{k-1/2} = u_{k+1/2} - dt F_k/mu, delta_{k-1} = delta_k +
    dt u_{k-1/2}).  Next to the fold k = dF/ddelta ~ e^{-1/2} diverges and the smooth relation fails (all higher terms
    of H~ are singular there); the steps between the fold and sample k are carried exactly instead, since E changes
-   per step by the trapezoid error of the integral of F over the step, which the path reproduces.  The path goes back
-   to the first sample in compression (delta >= 0, the far side of the tensile branch, which also keeps it after the
-   contact's creation) or FOLD_BACK_STEPS steps.  Measured (two silicate monomers, 16 phases, 1.05 to 10 v_s): the
-   restitution error at T_n/30 falls from 1.7e-3 ... 5.2e-3 (the leading fold terms alone, A (w dt)^{3/2}
-   zeta(-1/2, phi)) to 1e-5 ... 9e-5, with order > 3 to T_n/480. */
+   per step by the trapezoid error of the integral of F over the step, which the path reproduces.  Used where the
+   last sample lies on the tensile branch (delta_{n-1} < 0).  The path goes back to the first sample in compression
+   (delta >= 0, the far side of the tensile branch, which also keeps it after the contact's creation) or
+   FOLD_BACK_STEPS steps (the path is the isolated pair's: in an aggregate, the fewer steps the closer to the real
+   one).  Measured (two silicate monomers, 16 phases, 1.05 to 10 v_s, a 1-D model of the scheme): the restitution
+   error at T_n/30 falls from 1.7e-3 ... 5.2e-3 (the closed form below) to 4e-5 ... 2e-4, order > 3 to T_n/480. */
 constexpr int FOLD_BACK_STEPS = 4;
 template <class Normal>
 DUST_INLINE double shadow_energy_before_fold(double delta_last, double u_half, double F_last, const ContactScales &sc,
                                              double inv_mu, double dt)
 {
   double d = delta_last, uh = u_half, F = F_last;
-  // a law without a fold (DMT: the contact ends at delta = 0, beyond_contact false) takes the relation at n-1
-  for (int j = 0; Normal::beyond_contact && j < FOLD_BACK_STEPS && d < 0.0; ++j) {
+  for (int j = 0; j < FOLD_BACK_STEPS && d < 0.0; ++j) {
     const double um = uh - dt * F * inv_mu;
     const double dn = d + dt * um;
     if (!(dn >= -sc.delta_c)) break;    // not on the contact's path (round-off at a fold crossing)
@@ -182,14 +192,27 @@ DUST_INLINE double shadow_energy_before_fold(double delta_last, double u_half, d
   return 0.5 * um * uh / inv_mu + ns.energy + dt * dt * (F * F * inv_mu + Normal::stiffness(ns, sc) * uf * uf) / 12.0;
 }
 
-/* Break: the elastic force of the break step n that leaves the pair with the free energy H~ - U_N(-delta_c)
-   (H~ from shadow_energy_before_fold), u = u_{n-1/2} > 0 (separation).  F_located where the energy does not reach
-   (it sticks by energy). */
+/* H~ at the last contact sample n-1 in closed form, for a break step that started outside the tensile branch
+   (delta_{n-1} >= 0: the step jumps the whole branch, u dt > delta_c, and no sample lies near the fold to run back
+   from) and for laws without a fold (DMT): E_{n-1} = mu u_{n-3/2} u_{n-1/2}/2 + U_{n-1} (u_{n-3/2} = u -
+   dt F_last/mu) plus the smooth term with the fold's linear stiffness B and the leading fold sum,
+   H~ = E_{n-1} + dt^2 (F_last^2/mu + B w^2)/12 - fold_shadow_energy, w dt = delta_{n-1} - delta_n. */
+DUST_INLINE double shadow_energy_closed_form(double u, double F_last, double U_last, double wdt, double phi,
+                                             const FoldExpansion &fold, double inv_mu, double dt)
+{
+  const double mu = 1.0 / inv_mu, w = wdt / dt;
+  const double E = 0.5 * mu * (u - dt * F_last * inv_mu) * u + U_last;
+  return E + dt * dt * (F_last * F_last * inv_mu + fold.B * w * w) / 12.0 - fold_shadow_energy(fold.A, wdt, phi);
+}
+
+/* Break: the elastic force of the break step n that leaves the pair with the free energy H~ - U_N(-delta_c),
+   u = u_{n-1/2} > 0 (separation).  F_located where the energy does not reach (it sticks by energy). */
 DUST_INLINE double shadow_break_force(double u, double H, double U_break, double inv_mu, double dt, double F_located)
 {
+  const double mu = 1.0 / inv_mu;
   const double K = H - U_break;
   if (!(u > 0.0) || !(K > 0.0)) return F_located;
-  return (sqrt(2.0 * K * inv_mu) - u) / (inv_mu * dt);
+  return (sqrt(2.0 * K * inv_mu) - u) * mu / dt;
 }
 
 /* Energy book of the located events (docs/design.md), each work booked on the step whose kick does it, so the
@@ -241,12 +264,13 @@ DUST_INLINE double located_break_total(double F_el, double phi, double delta, do
 }
 
 /* The elastic force of the break step, at the step that detects it: phi from the path, the fold-aware located
-   force and the shadow-energy force (above).  F_last: the force applied at x_{n-1} (damping included); u the
-   separation speed u_{n-1/2}.  With damping the pair does not keep H~ and the located
+   force and the shadow-energy force (above).  last: the normal state at x_{n-1}; F_last the force applied there
+   (damping included); u the separation speed u_{n-1/2}.  H~ from the backward path where the last sample lies on
+   the tensile branch (the resolved break), else in closed form.  With damping the pair does not keep H~ and the located
    force is applied (measured: the shadow-energy force doubles the restitution error at T_n/30, bench/events). */
 template <class Normal, class Damping>
-DUST_INLINE double located_break_elastic(double delta_prev, double delta, double F_last, double u,
-                                         const ContactScales &sc, double inv_mu, double dt, double &phi)
+DUST_INLINE double located_break_elastic(double delta_prev, double delta, const NormalState &last, double F_last,
+                                         double u, const ContactScales &sc, double inv_mu, double dt, double &phi)
 {
   phi = flag_fraction(EventFlag::BROKEN, break_fraction(delta_prev, delta, sc.delta_c, F_last, inv_mu, dt));
   const NormalState nb = Normal::evaluate(-sc.delta_c, sc);
@@ -254,7 +278,9 @@ DUST_INLINE double located_break_elastic(double delta_prev, double delta, double
   const double wdt = (delta_prev - delta > 0.0) ? delta_prev - delta : 0.0;    // > 0 but for round-off
   const double F_loc = break_force(phi, nb.force, fold.A, wdt);
   if (Damping::enabled) return F_loc;
-  const double H = shadow_energy_before_fold<Normal>(delta_prev, u, F_last, sc, inv_mu, dt);
+  const double H = (Normal::beyond_contact && delta_prev < 0.0)
+      ? shadow_energy_before_fold<Normal>(delta_prev, u, F_last, sc, inv_mu, dt)
+      : shadow_energy_closed_form(u, F_last, last.energy, wdt, phi, fold, inv_mu, dt);
   return shadow_break_force(u, H, nb.energy, inv_mu, dt, F_loc);
 }
 

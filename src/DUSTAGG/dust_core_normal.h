@@ -137,10 +137,10 @@ DUST_INLINE double jkr_contact_radius(double delta, const ContactScales &sc)
    Normal laws as value types with one static evaluate(); the pair style is templated on them, so the law is chosen
    once per run.  NormalState holds what one contact needs downstream (rolling/sliding/twisting use a0, a, F).
 ------------------------------------------------------------------------- */
-// The force near the break, F = F(-delta_c) + A e^{1/2} + O(e), e = delta + delta_c (the normal law's fold(), used by
-// the located break impulse; A = 0 where the force has no fold)
+// The force near the break, F = F(-delta_c) + A e^{1/2} + B e + O(e^{3/2}), e = delta + delta_c (the normal law's
+// fold(), used by the located events; A = B = 0 where the force has no fold)
 struct FoldExpansion {
-  double A;
+  double A, B;
 };
 
 struct NormalState {
@@ -158,14 +158,16 @@ struct NormalJKR {
   DUST_INLINE static bool keeps_contact(double delta, const ContactScales &sc) { return delta >= -sc.delta_c; }
   // dF/ddelta at the state n (jkr_stiffness at s = a/a0; the event steps)
   DUST_INLINE static double stiffness(const NormalState &n, const ContactScales &sc);
-  /* the fold at the break, F = F(-delta_c) + A e^{1/2} + O(e), e = delta + delta_c: with y = (a/a0)^{1/2} = y_b + t,
-     e/delta0 = 18 y_b^2 t^2 + 12 y_b t^3 + 3 t^4 gives t = (e/delta0)^{1/2}/(18^{1/2} y_b) + O(e), and
-     F/F_c = 4 (y^6 - y^3) = -5/9 - 8 y_b^2 t + O(t^2) (12 y_b^3 = 2), so A = -(8 y_b/18^{1/2}) F_c/delta0^{1/2} */
+  /* the fold at the break, F = F(-delta_c) + A e^{1/2} + B e + O(e^{3/2}), e = delta + delta_c: with
+     y = (a/a0)^{1/2} = y_b + t, e/delta0 = 18 y_b^2 t^2 + 12 y_b t^3 + 3 t^4 gives t = (e/delta0)^{1/2}/(18^{1/2} y_b)
+     - e/(9 delta0) + ..., and F/F_c = 4 (y^6 - y^3) = -5/9 - 8 y_b^2 t - 2 y_b t^2 + ... (12 y_b^3 = 2), so
+     A = -(8 y_b/18^{1/2}) F_c/delta0^{1/2}, B = (8 y_b^2/9 - 1/(9 y_b)) F_c/delta0 */
   DUST_INLINE static FoldExpansion fold(const ContactScales &sc)
   {
     constexpr double yb = JkrConst::y_break;
     FoldExpansion f;
     f.A = -(8.0 * yb / 4.2426406871192851) * sc.Fc / sqrt(sc.delta0);    // 18^{1/2}
+    f.B = (8.0 * yb * yb / 9.0 - 1.0 / (9.0 * yb)) * sc.Fc / sc.delta0;
     return f;
   }
   // ENERGY = false leaves energy 0 (steps that need no U_N: the pair's contacts outside energy steps and events)
@@ -193,7 +195,7 @@ struct NormalDMT {
     return 1.5 * sc.Fc / sc.delta0 * n.a / sc.a0;
   }
   // the force ends at delta = 0 with a finite slope (0): no fold
-  DUST_INLINE static FoldExpansion fold(const ContactScales &) { return FoldExpansion{0.0}; }
+  DUST_INLINE static FoldExpansion fold(const ContactScales &) { return FoldExpansion{0.0, 0.0}; }
   // F = F_c [ (delta/delta0)^{3/2} - 1 ], U = F_c delta0 [ (2/5)(delta/delta0)^{5/2} - delta/delta0 ]
   template <bool ENERGY = true> DUST_FORCE_INLINE static NormalState evaluate(double delta, const ContactScales &sc)
   {

@@ -158,7 +158,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
         const double delta_prev = Damping::enabled ? s * h[L.damp] : radsum - rp;
         const double u_now = dot3(vr, dx) / r;
         double phi;
-        const double F_el = located_break_elastic<Normal, Damping>(radsum - rp, delta, (J_el + J_d) * 2.0 / dt, u_now,
+        const double F_el = located_break_elastic<Normal, Damping>(radsum - rp, delta, last, (J_el + J_d) * 2.0 / dt, u_now,
                                                           sc, inv_mu, dt, phi);
         const double F = located_break_total<Normal, Damping>(F_el, phi, delta, delta_prev, sc, cm, dt);
         h[EVENT_SLOT] = s * F_el;

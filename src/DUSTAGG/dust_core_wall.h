@@ -129,7 +129,7 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
         const double delta_prev = Damping::enabled ? h[L.damp] : delta + dt * u;
         double phi;
         const double F_el =
-            located_break_elastic<Normal, Damping>(delta + dt * u, delta, 2.0 * J / dt, u, sc, inv_m, dt, phi);
+            located_break_elastic<Normal, Damping>(delta + dt * u, delta, last, 2.0 * J / dt, u, sc, inv_m, dt, phi);
         const double F = located_break_total<Normal, Damping>(F_el, phi, delta, delta_prev, sc, cm, dt);
         h[EVENT_SLOT] = F_el;
         const double Jb = 0.5 * dt * F;    // the first half-kick now, the second one on the next step
