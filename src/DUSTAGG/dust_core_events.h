@@ -17,8 +17,8 @@
        H~ = E_free (shadow_creation_force; the located impulse theta dt (F(0) + F_n)/2 + dt F_n/2 where that
        has no solution);
      break (phi, the part of the step before the crossing): the kick that leaves the pair with the free energy
-       H~ - U_N(-delta_c), with H~ from the last contact step and the fold terms of the JKR force
-       (shadow_break_force; the fold-aware located impulse where that has no solution).
+       H~ - U_N(-delta_c), with H~ from the contact's last steps run backwards past the fold of the JKR force
+       (shadow_energy_before_fold, shadow_break_force; the fold-aware located impulse where that has no solution).
    The contact flag h[0] carries theta or phi for one step and the history slot EVENT_SLOT the elastic force
    applied on the event step, so that the setup of a following run (restart, 'run N' again) re-applies the same
    force and the next step books its second half-kick: |h0| = 1 contact, 2 + theta contact created on the last
@@ -143,10 +143,10 @@ DUST_INLINE double zeta_minus_half(double a)
       1.0 / (9216.0 * x2 * x2 * rx);
 }
 
-/* The singular part of H~ - E at the last contact sample before a fold: with the samples e_j = w dt (phi + j)
-   of the path, the trapezoid errors of the integral of A e^{1/2} summed from far (where the smooth relation
-   holds) to the last sample are A (w dt)^{3/2} [(2/3) phi^{3/2} - phi^{1/2}/2 + zeta(-1/2, phi)] beyond the
-   smooth k u^2 dt^2/12 term, whose k = A/(2 e^{1/2}) diverges there. */
+/* The singular part of H~ - E at the last contact sample before a fold, in closed form (the unresolved break's
+   H~, below): with the samples e_j = w dt (phi + j) of the path, the trapezoid errors of the integral of A e^{1/2}
+   summed from far (where the smooth relation holds) to the last sample are A (w dt)^{3/2} [(2/3) phi^{3/2} -
+   phi^{1/2}/2 + zeta(-1/2, phi)] beyond the smooth k u^2 dt^2/12 term, whose k = A/(2 e^{1/2}) diverges there. */
 DUST_INLINE double fold_shadow_energy(double A, double wdt, double phi)
 {
   const double rp = sqrt(phi);
@@ -161,18 +161,55 @@ DUST_INLINE double break_force(double phi, double F_break, double A, double wdt)
   return (phi - 0.5) * F_break - A * sqrt(wdt) * zeta_minus_half(phi);
 }
 
-/* Break: the elastic force of the break step n that leaves the pair with the free energy H~ - U_N(-delta_c),
-   H~ from the last contact step n-1 (E_{n-1} = mu u_{n-3/2} u_{n-1/2}/2 + U_{n-1}, u_{n-3/2} = u - dt F_last/mu)
-   with the fold terms: H~ = E_{n-1} + dt^2 (F_last^2/mu + B w^2)/12 - fold_shadow_energy, w dt = delta_{n-1} -
-   delta_n.  u = u_{n-1/2} > 0 (separation).  F_located where the energy does not reach (it sticks by energy). */
-DUST_INLINE double shadow_break_force(double u, double F_last, double U_last, double U_break, double wdt,
-                                      double phi, const FoldExpansion &fold, double inv_mu, double dt,
-                                      double F_located)
+/* H~ of the pair's normal motion at its last contact sample n-1, from the smooth relation
+     H~ = E_k + dt^2 (F_k^2/mu + k_k u_k^2)/12,   E_k = mu u_{k-1/2} u_{k+1/2}/2 + U_N(delta_k),
+   taken at a sample k before n-1 on the velocity Verlet path of the pair run backwards from (delta_{n-1},
+   u_{n-1/2}, F_{n-1}) (the scheme is time-reversible: u_{k-1/2} = u_{k+1/2} - dt F_k/mu, delta_{k-1} = delta_k +
+   dt u_{k-1/2}).  Next to the fold k = dF/ddelta ~ e^{-1/2} diverges and the smooth relation fails (all higher terms
+   of H~ are singular there); the steps between the fold and sample k are carried exactly instead, since E changes
+   per step by the trapezoid error of the integral of F over the step, which the path reproduces.  Used where the
+   last sample lies on the tensile branch (delta_{n-1} < 0).  The path goes back to the first sample in compression
+   (delta >= 0, the far side of the tensile branch, which also keeps it after the contact's creation) or
+   FOLD_BACK_STEPS steps (the path is the isolated pair's: in an aggregate, the fewer steps the closer to the real
+   one).  Measured (two silicate monomers, 16 phases, 1.05 to 10 v_s, a 1-D model of the scheme): the restitution
+   error at T_n/30 falls from 1.7e-3 ... 5.2e-3 (the closed form below) to 4e-5 ... 2e-4, order > 3 to T_n/480. */
+constexpr int FOLD_BACK_STEPS = 4;
+template <class Normal>
+DUST_INLINE double shadow_energy_before_fold(double delta_last, double u_half, double F_last, const ContactScales &sc,
+                                             double inv_mu, double dt)
+{
+  double d = delta_last, uh = u_half, F = F_last;
+  for (int j = 0; j < FOLD_BACK_STEPS && d < 0.0; ++j) {
+    const double um = uh - dt * F * inv_mu;
+    const double dn = d + dt * um;
+    if (!(dn >= -sc.delta_c)) break;    // not on the contact's path (round-off at a fold crossing)
+    d = dn;
+    uh = um;
+    F = Normal::template evaluate<false>(dn, sc).force;
+  }
+  const NormalState ns = Normal::evaluate(d, sc);
+  const double um = uh - dt * F * inv_mu, uf = 0.5 * (um + uh);
+  return 0.5 * um * uh / inv_mu + ns.energy + dt * dt * (F * F * inv_mu + Normal::stiffness(ns, sc) * uf * uf) / 12.0;
+}
+
+/* H~ at the last contact sample n-1 in closed form, for a break step that started outside the tensile branch
+   (delta_{n-1} >= 0: the step jumps the whole branch, u dt > delta_c, and no sample lies near the fold to run back
+   from) and for laws without a fold (DMT): E_{n-1} = mu u_{n-3/2} u_{n-1/2}/2 + U_{n-1} (u_{n-3/2} = u -
+   dt F_last/mu) plus the smooth term with the fold's linear stiffness B and the leading fold sum,
+   H~ = E_{n-1} + dt^2 (F_last^2/mu + B w^2)/12 - fold_shadow_energy, w dt = delta_{n-1} - delta_n. */
+DUST_INLINE double shadow_energy_closed_form(double u, double F_last, double U_last, double wdt, double phi,
+                                             const FoldExpansion &fold, double inv_mu, double dt)
 {
   const double mu = 1.0 / inv_mu, w = wdt / dt;
   const double E = 0.5 * mu * (u - dt * F_last * inv_mu) * u + U_last;
-  const double H = E + dt * dt * (F_last * F_last * inv_mu + fold.B * w * w) / 12.0 -
-      fold_shadow_energy(fold.A, wdt, phi);
+  return E + dt * dt * (F_last * F_last * inv_mu + fold.B * w * w) / 12.0 - fold_shadow_energy(fold.A, wdt, phi);
+}
+
+/* Break: the elastic force of the break step n that leaves the pair with the free energy H~ - U_N(-delta_c),
+   u = u_{n-1/2} > 0 (separation).  F_located where the energy does not reach (it sticks by energy). */
+DUST_INLINE double shadow_break_force(double u, double H, double U_break, double inv_mu, double dt, double F_located)
+{
+  const double mu = 1.0 / inv_mu;
   const double K = H - U_break;
   if (!(u > 0.0) || !(K > 0.0)) return F_located;
   return (sqrt(2.0 * K * inv_mu) - u) * mu / dt;
@@ -228,7 +265,8 @@ DUST_INLINE double located_break_total(double F_el, double phi, double delta, do
 
 /* The elastic force of the break step, at the step that detects it: phi from the path, the fold-aware located
    force and the shadow-energy force (above).  last: the normal state at x_{n-1}; F_last the force applied there
-   (damping included); u the separation speed u_{n-1/2}.  With damping the pair does not keep H~ and the located
+   (damping included); u the separation speed u_{n-1/2}.  H~ from the backward path where the last sample lies on
+   the tensile branch (the resolved break), else in closed form.  With damping the pair does not keep H~ and the located
    force is applied (measured: the shadow-energy force doubles the restitution error at T_n/30, bench/events). */
 template <class Normal, class Damping>
 DUST_INLINE double located_break_elastic(double delta_prev, double delta, const NormalState &last, double F_last,
@@ -240,7 +278,10 @@ DUST_INLINE double located_break_elastic(double delta_prev, double delta, const 
   const double wdt = (delta_prev - delta > 0.0) ? delta_prev - delta : 0.0;    // > 0 but for round-off
   const double F_loc = break_force(phi, nb.force, fold.A, wdt);
   if (Damping::enabled) return F_loc;
-  return shadow_break_force(u, F_last, last.energy, nb.energy, wdt, phi, fold, inv_mu, dt, F_loc);
+  const double H = (Normal::beyond_contact && delta_prev < 0.0)
+      ? shadow_energy_before_fold<Normal>(delta_prev, u, F_last, sc, inv_mu, dt)
+      : shadow_energy_closed_form(u, F_last, last.energy, wdt, phi, fold, inv_mu, dt);
+  return shadow_break_force(u, H, nb.energy, inv_mu, dt, F_loc);
 }
 
 /* The elastic force of the creation step, at the step that detects it: theta from the path (returned), the
