@@ -323,4 +323,105 @@ TEST(EventsLammpsTest, WallCompressionClosure)
   EXPECT_GT(order, 1.3);
 }
 
+namespace {
+// T_fast (compute dust/scales, column 22) of two silicate monomers: the scale of the time step of the scenes above
+double silicate_t_fast()
+{
+  static const double t = [] {
+    Lmp L;
+    L.cmds(two_monomer_setup(sil.r, sil.rho, 1e-7, 0.0, 1e-12, "dust/jkr", "silicate_seizinger2012"));
+    L.cmds({"compute S all dust/scales", "run 0 post no"});
+    return L.equal("c_S[1][22]");
+  }();
+  return t;
+}
+
+// A head-on rebound at 4.4 m/s (the separation speed of the contact that stopped the 2 x 50 collision with events
+// step, bench/events/closure.py) of two silicate monomers or of one on a wall (fix wall/dust), dt = T_fast/30:
+// 3.2 delta_c per step, the contact made after (2 + phase) steps.  Run step by step over the rebound: the rebound
+// coefficient, the lowest value the breaking entry of the book took after any step, and |E_tot(end) - E_tot(0)|
+// in units of E_b = U_N(-delta_c) of the pair (core).  A run that stops gives an error (the run stopped).
+struct Rebound {
+  double e, min_break, closure;
+  std::string error;
+};
+Rebound fast_rebound(const std::string &events, bool wall, double phase)
+{
+  const double v = 4.4, dt = silicate_t_fast() / 30.0, gap = (2.0 + phase) * dt * v;
+  const double e_b = NormalJKR::evaluate(-sil.scales().delta_c, sil.scales()).energy;
+  const std::string style = "dust/jkr events " + events;
+  Lmp L;
+  if (wall)
+    L.cmds({"units si", "atom_style sphere", "atom_modify map array", "boundary f f f", "comm_modify vel yes",
+            "region box block -2e-6 2e-6 -2e-6 2e-6 -2e-6 2e-6", "create_box 1 box",
+            "create_atoms 1 single " + num(sil.r + gap) + " 0 0 units box", "set type 1 diameter " + num(2 * sil.r),
+            "set type 1 density " + num(sil.rho), "velocity all set " + num(-v) + " 0 0 units box",
+            "pair_style " + style, "pair_coeff * * " + potentials() + " silicate_seizinger2012",
+            "neighbor 5e-8 bin", "fix nve all nve/sphere", "fix q all dust/orient", "fix w all wall/dust wall xlo 0.0",
+            "timestep " + num(dt), "compute e all dust/energy", "thermo 0"});
+  else
+    L.cmds(two_monomer_setup(sil.r, sil.rho, gap, v, dt, style, "silicate_seizinger2012"));
+  Rebound out{0.0, 0.0, 0.0, ""};
+  try {
+    L.cmd("run 0 post no");
+    const double e0 = L.equal("c_e[6]");
+    for (int k = 0; k < 100; ++k) {    // the contact lasts about 35 steps
+      L.cmd("run 1 pre no post no");
+      out.min_break = std::min(out.min_break, L.equal("c_e[3]"));
+    }
+    out.closure = std::fabs(L.equal("c_e[6]") - e0) / e_b;
+    out.e = (wall ? L.equal("vx[1]") : L.equal("v_vr")) / v;
+  } catch (std::exception &err) {
+    out.error = err.what();
+  }
+  return out;
+}
+}    // namespace
+
+// Fast rebounds at T_fast/30 run through their break in both schemes, pair and wall.  Before, the check of
+// unresolved breaks read the breaking entry of the break step alone and stopped these runs: with events step the
+// entry U_N(delta_n) - W of a contact that leaves the well or repulsive range past -delta_c in one step holds the
+// trapezoid error of that step, negative with a closing book (not checked now; dust_core_events.h,
+// break_total_entry); with events located the break step holds the first half-kick of the (attractive) break force
+// only, whose second one on the next step makes the whole entry positive (checked now).  Over 8 phases: the step
+// scheme's entry is negative in some (the case that stopped), the located share too on the pair; every run goes on,
+// rebounds with e within 2e-3 of 1 (the adhesion loss is 1.3e-3 of the kinetic energy) and closes its book.
+TEST(EventsLammpsTest, FastReboundBreakAtTfast30RunsAndClosesInBothSchemes)
+{
+  for (const char *events : {"step", "located"})
+    for (bool wall : {false, true}) {
+      int negative = 0;
+      double worst = 0.0;
+      for (int k = 0; k < 8; ++k) {
+        const Rebound r = fast_rebound(events, wall, (k + 0.5) / 8);
+        EXPECT_EQ(r.error, "") << events << (wall ? " wall" : " pair") << " phase " << k;
+        if (!r.error.empty()) continue;
+        if (r.min_break < 0.0) ++negative;
+        worst = std::max(worst, r.closure);
+        EXPECT_NEAR(r.e, 1.0, 2e-3) << events << (wall ? " wall" : " pair") << " phase " << k;
+      }
+      printf("[ events ] %-7s %s rebound at 4.4 m/s, T_fast/30: %d of 8 phases with a negative breaking entry, max "
+             "|E_tot(end) - E_tot(0)| = %.3f U_N(-delta_c)\n",
+             events, wall ? "wall" : "pair", negative, worst);
+      // the case of the report: the step scheme books negative breaking entries on both, the located break step's
+      // share is negative on the pair (measured 3, 2 and 2 of 8 phases)
+      if (std::string(events) == "step" || !wall) EXPECT_GT(negative, 0) << events << (wall ? " wall" : " pair");
+      // the velocity-Verlet error of the ~35 contact steps, the same in both schemes (measured 1.12 pair, 1.56 wall)
+      EXPECT_LT(worst, 2.5) << events << (wall ? " wall" : " pair");
+    }
+}
+
+// The 2 x 50 collision and the porous block compressed at 2 m/s with events step at T_fast/30 (bench/events/
+// closure.py --events step): through the breaks that stopped them (steps 4161 and 1146 on 4Feb2025), closure as
+// for the located scheme above (bench/events/closure.py --events step over 0.6 us: 2.0e-4 and 2.2e-4)
+TEST(EventsLammpsTest, StepSchemeManyContactScenesRunThroughFastBreaks)
+{
+  const double agg = closure(aggregate_collision_scene("step"), 30.0, 4.5e-7);
+  const double walls = closure(wall_compression_scene("2.0", "step"), 30.0, 1.3e-7);
+  printf("[ events ] events step, T_fast/30: aggregate closure / dissipated %.3e (0.45 us), wall compression at "
+         "2 m/s %.3e (0.13 us)\n", agg, walls);
+  EXPECT_LT(agg, 5e-4);      // measured 1.7e-4 (2.9x: the collision is chaotic, dt changes its path)
+  EXPECT_LT(walls, 2.5e-3);  // measured 9.6e-4 (2.6x; the located scheme at 1 m/s: 4.5e-4 over 0.2 us)
+}
+
 DUSTTEST_MPI_MAIN
