@@ -59,8 +59,9 @@ template <class DeviceType> class FixDustOrientKokkos : public FixDustOrient, pu
   // device view, current after pre_force (ghosts included)
   typename AT::t_float_2d device_quat();
 
- private:
-  bool ghosts_from_owners();    // one rank: the ghosts' quaternions copied from their owned atoms in one kernel
+  // one rank: the ghosts' quaternions copied from their owned atoms in one kernel (public: it holds an extended
+  // __host__ __device__ lambda, which CUDA does not allow in a private or protected member function)
+  bool ghosts_from_owners();
 };
 
 }    // namespace LAMMPS_NS
