@@ -62,6 +62,17 @@ double max_error(const std::string &events, double steps_per_Tn, int nphase)
   return worst;
 }
 
+// the order of convergence of err over the three steps T_n/div: least squares of log err against log div
+double fitted_order(const double div[3], const double err[3])
+{
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double x = std::log(div[k]), y = std::log(err[k]);
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  return -(3.0 * sxy - sx * sy) / (3.0 * sxx - sx * sx);
+}
+
 // the restitution error over 16 phases at T_n/30, /60, /120 and its fitted order (least squares in log-log)
 struct RestitutionAccuracy {
   double err[3], order;
@@ -70,13 +81,8 @@ RestitutionAccuracy restitution_accuracy(const std::string &events)
 {
   const double div[3] = {30.0, 60.0, 120.0};
   RestitutionAccuracy a;
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (int k = 0; k < 3; ++k) {
-    a.err[k] = max_error(events, div[k], 16);
-    const double x = std::log(div[k]), y = std::log(a.err[k]);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-  }
-  a.order = -(3.0 * sxy - sx * sy) / (3.0 * sxx - sx * sx);
+  for (int k = 0; k < 3; ++k) a.err[k] = max_error(events, div[k], 16);
+  a.order = fitted_order(div, a.err);
   printf("[ events ] %-7s max |e - e_exact| over 16 phases: T_n/30 %.3e, T_n/60 %.3e, T_n/120 %.3e; order %.2f\n",
          events.c_str(), a.err[0], a.err[1], a.err[2], a.order);
   return a;
@@ -310,11 +316,8 @@ TEST(EventsLammpsTest, WallCompressionClosure)
   const double c30 = closure(scene, 30.0), c60 = closure(scene, 60.0), c120 = closure(scene, 120.0);
   // least-squares order over the three (one pair of dt is at the mercy of the scene's chaos: 2.1 or 1.2 from
   // T_fast/30 to /60 for changes of the break kick that leave the closure's size alone)
-  const double x[3] = {std::log(30.0), std::log(60.0), std::log(120.0)};
-  const double y[3] = {std::log(c30), std::log(c60), std::log(c120)};
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (int k = 0; k < 3; ++k) sx += x[k], sy += y[k], sxx += x[k] * x[k], sxy += x[k] * y[k];
-  const double order = -(3.0 * sxy - sx * sy) / (3.0 * sxx - sx * sx);
+  const double div[3] = {30.0, 60.0, 120.0}, err[3] = {c30, c60, c120};
+  const double order = fitted_order(div, err);
   printf("[ events ] wall compression closure / dissipated: T_fast/30 %.3e, T_fast/60 %.3e, T_fast/120 %.3e, "
          "order %.2f\n", c30, c60, c120, order);
   EXPECT_LT(c30, 1.5e-3);    // measured 4.4e-4 (before the break booking: 9.5e-3)
