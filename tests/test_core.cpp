@@ -333,27 +333,27 @@ template <class N> BreakBook head_on_break(double u, double dt, double phase)
 // step's entry plus the second half-kick of the break force on the next step, predicted for the pair alone (for an
 // isolated pair it is the entry the next step books, to round-off: 1e-12 of F_c delta_c); for the step scheme none
 // (0: its entry holds the event error of the step, of either sign).  At 4.4 m/s and dt = T_fast/30 (3.2 delta_c per
-// step) the located share is negative in some phases and the whole entry positive in all, about E_hyst; the step
-// scheme's entry is negative in some phases (the runs these stopped: bench/events/closure.py --events step)
+// step) the located whole entry is U_N(-delta_c) = E_hyst in every phase (the jump of the modified energy,
+// break_shadow_offset; the step's works alone gave 1.11 to 1.50 F_c delta_c with a negative share in 2 of 8); the
+// step scheme's entry is negative in some phases (the runs these stopped: bench/events/closure.py --events step)
 TEST(EventsCoreTest, BreakCheckReadsTheWholeEntry)
 {
   const double dt = 2.960743012556282e-09 / 30.0;    // T_fast of the pair: compute dust/scales, column 22
   const ContactScales sc =
       NormalJKR::scales(0.3e-6, mix_materials(5.4e10, 0.17, 0.020, 0, 0, 5.4e10, 0.17, 0.020, 0, 0));
   const double unit = sc.Fc * sc.delta_c;
-  int located_negative_share = 0, step_negative = 0;
+  const double e_b = NormalJKR::evaluate(-sc.delta_c, sc).energy;
+  int step_negative = 0;
   for (int k = 0; k < 8; ++k) {
     const BreakBook a = head_on_break<NormalJKR>(4.4, dt, (k + 0.5) / 8);
     ASSERT_EQ(a.breaks, 1);
     EXPECT_NEAR(a.total, a.share + a.next, 1e-12 * unit) << "phase " << k;
-    EXPECT_GT(a.total, 0.5 * unit) << "phase " << k;    // measured 1.11 to 1.50 F_c delta_c (E_hyst = 0.94)
-    EXPECT_LT(a.total, 2.0 * unit) << "phase " << k;
-    if (a.share < 0.0) ++located_negative_share;
+    EXPECT_NEAR(a.total, e_b, 1e-12 * unit) << "phase " << k;
+    EXPECT_GT(a.share, 0.0) << "phase " << k;
     const BreakBook s = head_on_break<EventsStep<NormalJKR>>(4.4, dt, (k + 0.5) / 8);
     ASSERT_EQ(s.breaks, 1);
     EXPECT_EQ(s.total, 0.0);
     if (s.share < 0.0) ++step_negative;
   }
-  EXPECT_GT(located_negative_share, 0);    // measured 2 of 8
-  EXPECT_GT(step_negative, 0);             // measured 3 of 8
+  EXPECT_GT(step_negative, 0);    // measured 3 of 8
 }

@@ -281,15 +281,16 @@ std::vector<std::string> aggregate_collision_scene(const std::string &events = "
 
 // The closure of a many-contact collision is second order: breaks under tangential load are booked as a
 // correction to nothing (before: the springs' energy at the current state, an O(dt) term per break; measured
-// order 1.2 and 2.8e-3 at T_fast/30 on this scene).  Measured now (50 samples): 1.3e-4 at T_fast/30, order 2.8 to
-// T_fast/60 (bench/events/closure.py, 100 samples: 1.6e-4, 2.0).
+// order 1.2 and 2.8e-3 at T_fast/30 on this scene), and the events' entries follow the modified energy (above; the
+// book froze E - H~ of each event sample before).  Measured now (50 samples): 2.7e-4 at T_fast/30, order 2.0 to
+// T_fast/60 (bench/events/closure.py, 100 samples: 2.2e-4, 1.85, and 1.95 to T_fast/120).
 TEST(EventsLammpsTest, AggregateCollisionClosureSecondOrder)
 {
   const double c30 = closure(aggregate_collision_scene(), 30.0), c60 = closure(aggregate_collision_scene(), 60.0);
   const double order = std::log(c30 / c60) / std::log(2.0);
   printf("[ events ] aggregate closure / dissipated: T_fast/30 %.3e, T_fast/60 %.3e, order %.2f\n", c30, c60, order);
-  EXPECT_LT(c30, 4e-4);      // 2.5x the measured value (the collision is chaotic: dt changes its path)
-  EXPECT_GT(order, 1.7);     // measured 2.8; first order was 1.2
+  EXPECT_LT(c30, 6e-4);      // 2.2x the measured value (the collision is chaotic: dt changes its path)
+  EXPECT_GT(order, 1.7);     // measured 2.0; first order was 1.2
 }
 
 // the same with moving walls: a porous silicate block compressed by fix wall/dust at 1 m/s (periodic in x, y)
@@ -320,10 +321,9 @@ TEST(EventsLammpsTest, WallCompressionClosure)
   const double order = fitted_order(div, err);
   printf("[ events ] wall compression closure / dissipated: T_fast/30 %.3e, T_fast/60 %.3e, T_fast/120 %.3e, "
          "order %.2f\n", c30, c60, c120, order);
-  EXPECT_LT(c30, 1.5e-3);    // measured 4.4e-4 (before the break booking: 9.5e-3)
-  // many-contact closure is of order ~1.5, not 2 (velocity Verlet on the tensile branch next to the fold, issue 15
-  // item 2; bench/events/closure.py); first order (the break booking before) fails this
-  EXPECT_GT(order, 1.3);
+  EXPECT_LT(c30, 5e-4);    // measured 1.5e-4 (4.4e-4 with the book on the step's works, 9.5e-3 before that)
+  // second order (measured 1.92); with the book on the step's works, which froze E - H~ next to the fold, 1.69
+  EXPECT_GT(order, 1.75);
 }
 
 namespace {
@@ -386,9 +386,10 @@ Rebound fast_rebound(const std::string &events, bool wall, double phase)
 // entry U_N(delta_n) - W of a contact that leaves the well or repulsive range past -delta_c in one step holds the
 // trapezoid error of that step, negative with a closing book (not checked now; dust_core_events.h,
 // break_total_entry); with events located the break step holds the first half-kick of the (attractive) break force
-// only, whose second one on the next step makes the whole entry positive (checked now).  Over 8 phases: the step
-// scheme's entry is negative in some (the case that stopped), the located share too on the pair; every run goes on,
-// rebounds with e within 2e-3 of 1 (the adhesion loss is 1.3e-3 of the kinetic energy) and closes its book.
+// only, whose second one on the next step makes the whole entry positive (checked now; with the book on the
+// modified energy, below, both shares are positive).  Over 8 phases: the step scheme's entry is negative in some
+// (the case that stopped); every run goes on, rebounds with e within 2e-3 of 1 (the adhesion loss is 1.3e-3 of the
+// kinetic energy) and closes its book: the step scheme to its event error, the located one to 0.1 U_N(-delta_c).
 TEST(EventsLammpsTest, FastReboundBreakAtTfast30RunsAndClosesInBothSchemes)
 {
   for (const char *events : {"step", "located"})
@@ -406,12 +407,51 @@ TEST(EventsLammpsTest, FastReboundBreakAtTfast30RunsAndClosesInBothSchemes)
       printf("[ events ] %-7s %s rebound at 4.4 m/s, T_fast/30: %d of 8 phases with a negative breaking entry, max "
              "|E_tot(end) - E_tot(0)| = %.3f U_N(-delta_c)\n",
              events, wall ? "wall" : "pair", negative, worst);
-      // the case of the report: the step scheme books negative breaking entries on both, the located break step's
-      // share is negative on the pair (measured 3, 2 and 2 of 8 phases)
-      if (std::string(events) == "step" || !wall) EXPECT_GT(negative, 0) << events << (wall ? " wall" : " pair");
-      // the velocity-Verlet error of the ~35 contact steps, the same in both schemes (measured 1.12 pair, 1.56 wall)
-      EXPECT_LT(worst, 2.5) << events << (wall ? " wall" : " pair");
+      // the case of the report: the step scheme books negative breaking entries on both (measured 3 and 2 of 8)
+      if (std::string(events) == "step") EXPECT_GT(negative, 0) << (wall ? " wall" : " pair");
+      else EXPECT_EQ(negative, 0) << (wall ? " wall" : " pair");
+      // step: the event error of the ~35 contact steps (measured 1.12 pair, 1.56 wall); located: the restitution
+      // error alone (measured 0.023, 0.037; it was 1.12 and 1.56 too while the book froze E - H~ at the break)
+      EXPECT_LT(worst, std::string(events) == "step" ? 2.5 : 0.1) << events << (wall ? " wall" : " pair");
     }
+}
+
+// The located book is the model's dissipation.  The event kicks put the pair on a level of Verlet's modified energy
+// H~ (free energy at the creation, H~ - U_N(-delta_c) at the break), and an event's entry is the jump of H~
+// (dust_core_events.h, creation_shadow_offset, break_shadow_offset): on a rebound of two monomers the creation
+// entry is 0 and the breaking entry U_N(-delta_c), to round-off, in every phase, and E_tot(end) - E_tot(0) is the
+// restitution error alone.  Before, an entry was the step's works (E_tot continuous across the event), which froze
+// E - H~ of the event sample in the book: 1.8e-2 of the dissipation at T_n/30 (1.5 v_s, 8 phases), of order ~1.5
+// (next to the fold E - H~ ~ dt^{3/2}), the order of the many-contact closure.  The step scheme misses both.
+TEST(EventsLammpsTest, LocatedBookIsTheModelsDissipation)
+{
+  const double v = 1.5 * sil.v_stick(), dt = silicate_t_fast() / 30.0;
+  const double e_b = NormalJKR::evaluate(-sil.scales().delta_c, sil.scales()).energy;
+  for (const std::string events : {"located", "step"}) {
+    double closure = 0.0, create = 0.0, brk = 0.0;
+    for (int k = 0; k < 8; ++k) {
+      Lmp L;
+      L.cmds(two_monomer_setup(sil.r, sil.rho, (2.0 + (k + 0.5) / 8) * dt * v, v, dt,
+                               "dust/jkr events " + events + NORMAL_ONLY, "silicate_seizinger2012"));
+      L.cmds({"thermo 0", "run 0 post no"});
+      const double e0 = L.equal("c_e[6]");
+      L.cmd("run 300 post no");    // the contact lasts about 20 steps
+      ASSERT_GT(L.equal("v_vr"), 0.0) << events << " phase " << k;    // separated
+      ASSERT_EQ(L.equal("c_e[2]"), 0.0) << events << " phase " << k;
+      closure = std::max(closure, std::fabs(L.equal("c_e[6]") - e0) / e_b);
+      create = std::max(create, std::fabs(L.equal("c_e[4]")) / e_b);
+      brk = std::max(brk, std::fabs(L.equal("c_e[3]") / e_b - 1.0));
+    }
+    printf("[ events ] %-7s book of a 1.5 v_s rebound, T_fast/30, 8 phases: |creation| %.2e, |breaking - U_b| %.2e, "
+           "|E_tot(end) - E_tot(0)| %.2e (U_b = U_N(-delta_c))\n", events.c_str(), create, brk, closure);
+    if (events == "located") {
+      EXPECT_LT(create, 1e-12);
+      EXPECT_LT(brk, 1e-12);
+      EXPECT_LT(closure, 1e-6);    // measured 1.7e-7 (the restitution error; T_fast/30 = T_n/109 here)
+    } else {
+      EXPECT_GT(closure, 1e-3);
+    }
+  }
 }
 
 // The 2 x 50 collision and the porous block compressed at 2 m/s with events step at T_fast/30 (bench/events/

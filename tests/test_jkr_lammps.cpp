@@ -202,15 +202,15 @@ TEST(JkrLammpsTest, EnergyClosureBoundPairSecondOrderT12)
 }
 
 // T12b: collision with creation and breaking, damping off.  After the collision (the energy before vs after,
-// events included) the closure error is <= 1e-3 E_hyst at dt = T_n/100 and shrinks at least linearly with dt;
-// the largest excursion during the contact (Verlet's bounded O(dt^2) fluctuation) shrinks too.  The booked
-// break + creation energies converge to E_hyst = 0.935503 F_c delta_c.
+// events included) the closure error is <= 1e-6 E_hyst at dt = T_n/100 and T_n/200 (the restitution error of the
+// located events; their book is the jump of Verlet's modified energy, dust_core_events.h); the largest excursion
+// during the contact (Verlet's bounded O(dt^2) fluctuation) shrinks with dt.  The booked break + creation energies
+// are E_hyst = 0.935503 F_c delta_c.
 TEST(JkrLammpsTest, EnergyClosureCollisionT12)
 {
-  // The bound holds near the sticking threshold at dt = T_n/100.  Faster collisions reach the breaking point
-  // -delta_c with more speed, where dF/ddelta diverges (a ~ sqrt(delta + delta_c)): the step that crosses it
-  // leaves an error that converges like dt^{3/2} with a phase-dependent scatter (2 v_s: 5e-3 at T_n/100,
-  // 4e-4 at T_n/400), so there the bound is checked at T_n/400.
+  // Measured 2.7e-8 and 3.9e-8 E_hyst at 1.1 v_s (T_n/100, /200), 8.0e-8 and 3.2e-8 at 2 v_s (T_n/400, /800).
+  // With the book on the step's works (E_tot continuous across the events) the closure held E - H~ of the event
+  // samples: at 2 v_s 5e-3 at T_n/100, 4e-4 at T_n/400, converging like dt^{3/2} (dF/ddelta diverges at -delta_c).
   struct Case {
     double vf, frac;
   };
@@ -221,16 +221,16 @@ TEST(JkrLammpsTest, EnergyClosureCollisionT12)
     printf("[ closure ] v/v_s %.2f: final %.3e %.3e  max %.3e %.3e  (E_hyst units, dt = T/%.0f and half)\n", k.vf,
            c1.last / ice.e_hyst(), c2.last / ice.e_hyst(), c1.max / ice.e_hyst(), c2.max / ice.e_hyst(),
            1.0 / k.frac);
-    EXPECT_LT(c1.last / ice.e_hyst(), 1e-3) << k.vf;
-    EXPECT_LT(c2.last, 0.5 * c1.last * 1.1 + 1e-9 * ice.e_hyst()) << k.vf;    // at least linear
+    EXPECT_LT(c1.last / ice.e_hyst(), 1e-6) << k.vf;
+    EXPECT_LT(c2.last / ice.e_hyst(), 1e-6) << k.vf;
     EXPECT_LT(c2.max, 0.5 * c1.max * 1.1) << k.vf;
-    EXPECT_NEAR(b2 / ice.e_hyst(), 1.0, 0.05) << k.vf;
+    EXPECT_NEAR(b2 / ice.e_hyst(), 1.0, 1e-6) << k.vf;    // E_hyst to its 6 digits
     char q[96];
     std::snprintf(q, sizeof(q), "T12 collision at %.1f v_s: energy error after / E_hyst (dt = T/%.0f)", k.vf,
                   2.0 / k.frac);
-    report_row(q, c2.last / ice.e_hyst(), 0.0, 1e-3, "energy book of compute dust/energy closes (undamped)");
+    report_row(q, c2.last / ice.e_hyst(), 0.0, 1e-6, "energy book of compute dust/energy closes (undamped)");
     std::snprintf(q, sizeof(q), "T12 collision at %.1f v_s: booked break + creation / E_hyst", k.vf);
-    report_row(q, b2 / ice.e_hyst(), 1.0, 0.05, "E_hyst = U(-delta_c) - U(0) = 0.935503 F_c delta_c of one cycle");
+    report_row(q, b2 / ice.e_hyst(), 1.0, 1e-6, "E_hyst = U(-delta_c) - U(0) = 0.935503 F_c delta_c of one cycle");
   }
 }
 

@@ -157,9 +157,10 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
         // two half-kicks; its elastic part kept in the row for the next step and the setup of a run
         const double delta_prev = Damping::enabled ? s * h[L.damp] : radsum - rp;
         const double u_now = dot3(vr, dx) / r;
-        double phi;
+        double phi, shadow;
         const double F_el = located_break_elastic<Normal, Damping>(radsum - rp, delta, last, (J_el + J_d) * 2.0 / dt, u_now,
-                                                          sc, inv_mu, dt, phi);
+                                                          sc, inv_mu, dt, phi, shadow);
+        out.book[Book::BREAK] += w * shadow;    // H~ - E of the last sample (break_shadow_offset)
         const double F = located_break_total<Normal, Damping>(F_el, phi, delta, delta_prev, sc, cm, dt);
         h[EVENT_SLOT] = s * F_el;
         // the first half-kick now, the second one on the next step (the row is kept)
@@ -215,9 +216,10 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
   if (LOCATED && !had && in.history_update) {
     // the creation force of the step (dust_core_events.h: shadow energy), kept in the row for one step
     const double p[3] = {dx[0] - dt * vr[0], dx[1] - dt * vr[1], dx[2] - dt * vr[2]};
-    double theta;
+    double theta, shadow;
     fel = located_creation_elastic<Normal, Damping>(radsum - sqrt(dot3(p, p)), delta, ns, dot3(vr, dx) * inv_r, sc, inv_mu,
-                                           dt, theta);
+                                           dt, theta, shadow);
+    out.book[Book::CREATE] += w * shadow;    // E - H~ of the creation sample (creation_shadow_offset)
     flag = s * (EventFlag::CREATED + theta);
   } else if (had && flag_is_created(h[0])) {
     if (in.history_update) {

@@ -127,9 +127,10 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
       if (LOCATED) {
         // [events] as pair_contact
         const double delta_prev = Damping::enabled ? h[L.damp] : delta + dt * u;
-        double phi;
-        const double F_el =
-            located_break_elastic<Normal, Damping>(delta + dt * u, delta, last, 2.0 * J / dt, u, sc, inv_m, dt, phi);
+        double phi, shadow;
+        const double F_el = located_break_elastic<Normal, Damping>(delta + dt * u, delta, last, 2.0 * J / dt, u, sc,
+                                                                   inv_m, dt, phi, shadow);
+        out.book[Book::BREAK] += shadow;
         const double F = located_break_total<Normal, Damping>(F_el, phi, delta, delta_prev, sc, cm, dt);
         h[EVENT_SLOT] = F_el;
         const double Jb = 0.5 * dt * F;    // the first half-kick now, the second one on the next step
@@ -177,8 +178,9 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
   double fel = ns.force;
   double flag = EventFlag::CONTACT;
   if (LOCATED && !had && in.history_update) {
-    double theta;
-    fel = located_creation_elastic<Normal, Damping>(delta + dt * u, delta, ns, u, sc, inv_m, dt, theta);
+    double theta, shadow;
+    fel = located_creation_elastic<Normal, Damping>(delta + dt * u, delta, ns, u, sc, inv_m, dt, theta, shadow);
+    out.book[Book::CREATE] += shadow;
     flag = EventFlag::CREATED + theta;
   } else if (had && flag_is_created(h[0])) {
     if (in.history_update) {
