@@ -113,6 +113,39 @@ TEST(ChecksTest, UnresolvedBreakStopsAndFastBreakRuns)
   EXPECT_NEAR(L.equal("c_e[3]") / ice.e_hyst(), 1.0, 0.25);
 }
 
+// A live contact whose two atoms one step moves apart by more than the neighbor skin leaves the list at the
+// re-neighboring before the pair sees it break: fix NEIGH_HISTORY would drop its row and the book would miss the
+// break (U_N(-delta_c)) silently.  The history fix stops the run naming the two atoms (fix_neigh_history_dust.h).
+// Two bound ice monomers (delta0) pulled apart at 5 delta_c per step (dt = T_n/50) with a skin of 0.2 delta_c:
+// the pair leaves the list in one step; with a skin of 50 delta_c the pair sees the break and books it.
+TEST(ChecksTest, ContactLeavingTheNeighborListInOneStepStops)
+{
+  const auto sc = ice.scales();
+  const double dt = ice.period() / 50.0, v = 5.0 * sc.delta_c / dt;
+  auto lines = [&](double skin) {
+    auto l = two_monomer_setup(ice.r, ice.rho, -sc.delta0, -v, dt, "dust/jkr", "ice_wada2007");
+    l.push_back("neighbor " + num(skin) + " bin");
+    return l;
+  };
+  auto l = lines(0.2 * sc.delta_c);
+  l.push_back("run 5 post no");
+  expect_error(l, "Pair dust/jkr: the contact of atoms 1 and 2 left the neighbor cutoff");
+
+  Lmp L;
+  L.cmds(lines(50.0 * sc.delta_c));
+  L.cmds({"thermo 0", "run 0 post no"});
+  const double e0 = L.equal("c_e[6]");
+  L.cmd("run 5 post no");
+  printf("[ checks ] torn apart at %.3g m/s: breaking entry %.6f E_hyst, separation %.3g delta_c, closure %.3g of "
+         "the kinetic energy\n", v, L.equal("c_e[3]") / ice.e_hyst(), (L.equal("v_sep") - 2 * ice.r) / sc.delta_c,
+         std::fabs(L.equal("c_e[6]") - e0) / L.equal("c_e[1]"));
+  EXPECT_GT(L.equal("v_sep"), 2.0 * ice.r + 10.0 * sc.delta_c);    // apart
+  EXPECT_NEAR(L.equal("c_e[3]"), ice.e_hyst(), 1e-6 * ice.e_hyst());    // the break, booked (E_hyst to 6 digits)
+  // E_tot(0) holds the start state's velocity-Verlet fluctuation E - H~ ~ (omega dt)^2/12 of its kinetic energy
+  // (T_n/50; measured 2.6e-3), which the break leaves behind
+  EXPECT_LT(std::fabs(L.equal("c_e[6]") - e0), 5e-3 * L.equal("c_e[1]"));
+}
+
 // [6] the same at a wall (500 m/s: the break is not resolved), and an impact so fast (1000 m/s) that the atom's
 // centre reaches the wall's plane; between pairs, an overlap beyond the radius during a run (3000 m/s) stops on the
 // next checked step

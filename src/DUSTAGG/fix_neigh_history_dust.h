@@ -34,11 +34,16 @@ FixStyle(NEIGH_HISTORY_DUST,FixNeighHistoryDust);
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "neighbor.h"
+#include "update.h"
 #include "dust_contact_core.h"
 #include "fix_neigh_history.h"
 #include "utils.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -169,8 +174,28 @@ template <class Base> class DustHistoryRestart : public Base, public DustHistory
 
 // the CPU history fix of pair dust/jkr
 class FixNeighHistoryDust : public DustHistoryRestart<FixNeighHistory> {
+  bool in_setup = false;
+
  public:
   FixNeighHistoryDust(class LAMMPS *lmp, int narg, char **arg) : DustHistoryRestart(lmp, narg, arg) {}
+
+  // 3. A live contact whose two atoms left the neighbor cutoff (the pair's cutoff plus the skin) since the pair
+  //    last saw it, i.e. one step moved them apart by more than the skin, is not in the new list: fix
+  //    NEIGH_HISTORY would drop its row silently, and its break (U_N(-delta_c), the tangential springs) would be
+  //    missing from the energy book.  The run stops instead (before the rows are moved to the new list).
+  //    Only inside a run: at its setup the rows may name atoms moved or deleted on purpose between runs; and only
+  //    for partners still present (an atom deleted during the run is not an unseen break).
+  void post_neighbor() override
+  {
+    if (!in_setup) check_dropped_contacts();
+    DustHistoryRestart::post_neighbor();
+  }
+  void setup_post_neighbor() override
+  {
+    in_setup = true;
+    DustHistoryRestart::setup_post_neighbor();
+    in_setup = false;
+  }
   void unpack_restart(int nlocal, int nth) override
   {
     if (record_fits(nlocal, nth)) {
@@ -180,6 +205,31 @@ class FixNeighHistoryDust : public DustHistoryRestart<FixNeighHistory> {
       partner[nlocal] = nullptr;
       valuepartner[nlocal] = nullptr;
     }
+  }
+
+ private:
+  void check_dropped_contacts()
+  {
+    if (!npartner || atom->map_style == Atom::MAP_NONE) return;
+    double **x = atom->x;
+    const int *type = atom->type;
+    for (int i = 0; i < atom->nlocal; ++i)
+      for (int k = 0; k < npartner[i]; ++k) {
+        if (!DustAgg::flag_is_contact(valuepartner[i][dnum * k])) continue;
+        int j = atom->map(partner[i][k]);
+        if (j < 0) continue;
+        j = domain->closest_image(i, j);
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq < neighbor->cutneighsq[type[i]][type[j]]) continue;
+        const double r = sqrt(rsq);
+        error->one(FLERR,
+                   "Pair dust/jkr: the contact of atoms {} and {} left the neighbor cutoff (separation {:.6g}) by "
+                   "step {} before the pair saw it break: one step moved the two atoms apart by more than the "
+                   "neighbor skin ({:.6g}), and its break would be missing from the energy book; use a smaller time "
+                   "step or a larger skin (neighbor)",
+                   atom->tag[i], partner[i][k], r, update->ntimestep, neighbor->skin);
+      }
   }
 };
 
