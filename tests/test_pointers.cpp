@@ -29,9 +29,18 @@ std::mt19937 &rng()
   return g;
 }
 double uni(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng()); }
+// three (four) draws in a fixed order: the order of evaluation of function arguments is unspecified, so
+// V3(uni(), uni(), uni()) would give other vectors with another compiler
+V3 uni3()
+{
+  const double x = uni(-1, 1), y = uni(-1, 1), z = uni(-1, 1);
+  return V3(x, y, z);
+}
 Eigen::Quaterniond random_quat()
 {
-  Eigen::Quaterniond q(uni(-1, 1), uni(-1, 1), uni(-1, 1), uni(-1, 1));
+  const double w = uni(-1, 1);
+  const V3 v = uni3();
+  Eigen::Quaterniond q(w, v.x(), v.y(), v.z());
   q.normalize();
   return q;
 }
@@ -47,7 +56,7 @@ TangentialParams params(double r1, double r2, double mod)
 // pointers tilted from -nc/+nc by small random tangential offsets of size ~amp
 void make_pointers(const V3 &nc, double amp, V3 &n1, V3 &n2)
 {
-  V3 t1 = V3(uni(-1, 1), uni(-1, 1), uni(-1, 1)), t2 = V3(uni(-1, 1), uni(-1, 1), uni(-1, 1));
+  V3 t1 = uni3(), t2 = uni3();
   t1 -= t1.dot(nc) * nc;
   t2 -= t2.dot(nc) * nc;
   n1 = (-nc + amp * t1).normalized();
@@ -172,16 +181,19 @@ TEST(PointerTest, CorrectionsT13)
       for (int trial = 0; trial < 20; ++trial) {
         const double r1 = rr[0], r2 = rr[1], R = reduced_radius(r1, r2);
         const TangentialParams tp = params(r1, r2, mod);
-        const V3 nc = V3(uni(-1, 1), uni(-1, 1), uni(-1, 1)).normalized();
-        V3 a, b;
-        make_pointers(nc, 0.2, a, b);
-        double n1[3], n2[3], ncv[3];
-        put(a, n1);
-        put(b, n2);
-        put(nc, ncv);
-        double xi0[3], zeta0[3];
-        rolling_displacement(n1, n2, ncv, R, xi0);
-        sliding_displacement(n1, n2, ncv, r1, r2, zeta0);
+        // a random state beyond both limits (redrawn where a draw falls inside one; a few draws at most)
+        double n1[3], n2[3], ncv[3], xi0[3], zeta0[3];
+        V3 nc, a, b;
+        int draws = 0;
+        do {
+          nc = uni3().normalized();
+          make_pointers(nc, 0.2, a, b);
+          put(a, n1);
+          put(b, n2);
+          put(nc, ncv);
+          rolling_displacement(n1, n2, ncv, R, xi0);
+          sliding_displacement(n1, n2, ncv, r1, r2, zeta0);
+        } while ((ev(xi0).norm() <= tp.xi_crit || ev(zeta0).norm() <= tp.zeta_crit) && ++draws < 100);
         ASSERT_GT(ev(xi0).norm(), tp.xi_crit);
         ASSERT_GT(ev(zeta0).norm(), tp.zeta_crit);
 
@@ -224,7 +236,7 @@ TEST(PointerTest, CorrectionsT13)
         }
 
         // objectivity: correcting co-rotated pointers gives the co-rotated result
-        const Eigen::Matrix3d Q = Eigen::AngleAxisd(0.7, V3(uni(-1, 1), uni(-1, 1), uni(-1, 1)).normalized()).toRotationMatrix();
+        const Eigen::Matrix3d Q = Eigen::AngleAxisd(0.7, uni3().normalized()).toRotationMatrix();
         double p1[3], p2[3], pc[3];
         put(Q * a, p1);
         put(Q * b, p2);
