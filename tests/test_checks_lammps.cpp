@@ -100,8 +100,9 @@ TEST(ChecksTest, UnresolvedBreakStopsAndFastBreakRuns)
     L.cmds(two_monomer_setup(ice.r, ice.rho, 2e-10, v, 1.08e-11, "dust/jkr", "ice_wada2007"));
     L.cmd("run 40 post no");
     ASSERT_GT(L.equal("v_vr"), 0.99 * v);    // separated
-    EXPECT_GT(L.equal("c_e[3]"), 0.0);
-    EXPECT_LT(L.equal("c_e[3]") / ice.e_hyst(), 5.0);    // measured 3.5 (the fold terms 12.8 delta_c from the fold)
+    // the book of the located break is the adhesion loss (the jump of the modified energy) also at 12.8 delta_c
+    // per step; the step's error shows in the closure instead (measured 0.77 E_hyst, 2.7e-5 of E_kin)
+    EXPECT_NEAR(L.equal("c_e[3]") / ice.e_hyst(), 1.0, 1e-6);
   }
 
   const double dt = 0.25 * ice.scales().delta_c / v;
@@ -109,8 +110,9 @@ TEST(ChecksTest, UnresolvedBreakStopsAndFastBreakRuns)
   L.cmds(two_monomer_setup(ice.r, ice.rho, 2e-10, v, dt, "dust/jkr", "ice_wada2007"));
   L.cmd("run " + std::to_string((int) (8e-10 / dt)) + " post no");
   ASSERT_GT(L.equal("v_vr"), 0.99 * v);    // separated
-  // the break books U_N at the last state minus the last half-kick: E_hyst to O(dt u/delta_c) = 25 % here
-  EXPECT_NEAR(L.equal("c_e[3]") / ice.e_hyst(), 1.0, 0.25);
+  // the break books the adhesion loss E_hyst (to the 6 digits of E_hyst; with the step's works alone it was
+  // E_hyst to O(dt u/delta_c), 25 % here)
+  EXPECT_NEAR(L.equal("c_e[3]") / ice.e_hyst(), 1.0, 1e-6);
 }
 
 // A live contact whose two atoms one step moves apart by more than the neighbor skin leaves the list at the

@@ -7,7 +7,8 @@ two silicate_seizinger2012 monomers, r_s = 0.6 micron and ratio * r_s, all chann
   x relative speed v = 0.1 ... 100 m/s  x  radius ratio 1 ... 10.
 Each cell runs the approach and 100 T_shortest of contact/separation (in.cell) and records
   energy error = max_t |E_total(t) - E_total(0)| / E_kin(0)   (compute dust/energy: kinetic + elastic + book)
-and the first failure: a DUSTAGG error stopping the run (unresolved break, deep overlap, non-finite state), a NaN,
+and the first failure: a DUSTAGG error stopping the run (unresolved break, deep overlap, non-finite state, a contact
+that left the neighbor list in one step), a NaN,
 lost atoms (LAMMPS error), or an energy error above --emax (default 1e-2).
 All cells run in one LAMMPS process ('clear' between cells); after an error the batch restarts at the next cell.
 Writes envelope.csv, envelope.png and envelope_table.rst (the docs table) into --out (default
@@ -51,7 +52,7 @@ mat = os.path.join(top, "potentials", "dustagg.materials")
 cells = [(r, v, d) for r in ratios for v in speeds for d in divs]
 
 FAILS = [("negative booked energy", "break"), ("overlap by", "overlap"), ("non-finite", "nonfinite"),
-         ("Lost atoms", "lost")]
+         ("left the neighbor cutoff", "skin"), ("Lost atoms", "lost")]
 
 
 def batch_input(first):
@@ -151,14 +152,13 @@ with open(os.path.join(a.out, "envelope.csv"), "w", newline="") as f:
     w.writerows(rows)
 
 # the docs table: one row per (ratio, v), one column per div; energy error or the failure
-CODE = dict(break_="B", overlap="O", nonfinite="N", nan="NaN", lost="L", energy="E", error="X")
+CODE = {"break": "B", "overlap": "O", "nonfinite": "N", "skin": "S", "nan": "NaN", "lost": "L", "energy": "E"}
 
 
 def cell_text(x):
     if x["failure"]:
-        c = {"break": "**B**", "overlap": "**O**", "nonfinite": "**N**", "nan": "**NaN**", "lost": "**L**",
-             "energy": "**E**"}.get(x["failure"], "**X**")
-        then = {"break": "B", "overlap": "O", "nonfinite": "N", "nan": "NaN", "lost": "L"}.get(x["then"], "X")
+        c = "**" + CODE.get(x["failure"], "X") + "**"
+        then = CODE.get(x["then"], "X")
         return c + (f" ({x['energy_error']:.1e})" if x["failure"] == "energy" and math.isfinite(x["energy_error"])
                     else "") + (f", then {then}" if x["then"] else "")
     return f"{x['energy_error']:.1e}"
@@ -210,14 +210,14 @@ for i, (r, v) in enumerate([(r, v) for r in ratios for v in speeds]):
     for j, d in enumerate(divs):
         x = next(y for y in rows if y["ratio"] == r and y["v"] == v and y["div"] == d)
         if x["failure"]:
-            ax.text(j, i, {"break": "B", "overlap": "O", "nonfinite": "N", "nan": "NaN", "lost": "L",
-                           "energy": "E"}.get(x["failure"], "X"), ha="center", va="center", color="red",
+            ax.text(j, i, CODE.get(x["failure"], "X"), ha="center", va="center", color="red",
                     fontsize=9, fontweight="bold")
 ax.set_xticks(range(len(divs)), [f"T/{d:g}" for d in divs])
 ax.set_yticks(range(len(ylab)), ylab, fontsize=8)
 ax.set_xlabel("time step (T = T_shortest of compute dust/scales)")
 ax.set_title(f"max |E_total - E_total(0)| / E_kin(0), log10; failures (grey): B unresolved break, O overlap,\n"
-             f"N non-finite, L lost atoms, E energy error > {a.emax:g}", fontsize=9)
+             f"N non-finite, S contact left the list in one step, L lost atoms, E energy error > {a.emax:g}",
+             fontsize=9)
 fig.colorbar(im, ax=ax, label="log10 energy error")
 fig.tight_layout()
 fig.savefig(os.path.join(a.out, "envelope.png"), dpi=110)
