@@ -183,11 +183,11 @@ class FixNeighHistoryDust : public DustHistoryRestart<FixNeighHistory> {
   //    last saw it, i.e. one step moved them apart by more than the skin, is not in the new list: fix
   //    NEIGH_HISTORY would drop its row silently, and its break (U_N(-delta_c), the tangential springs) would be
   //    missing from the energy book.  The run stops instead (before the rows are moved to the new list).
-  //    Only inside a run: at its setup the rows may name atoms moved or deleted on purpose between runs; and only
-  //    for partners still present (an atom deleted during the run is not an unseen break).
+  //    Only inside a run (not a minimization): at its setup the rows may name atoms moved or deleted on purpose
+  //    between runs; and only for partners still present (an atom deleted during the run is not an unseen break).
   void post_neighbor() override
   {
-    if (!in_setup) check_dropped_contacts();
+    if (!in_setup && update->whichflag == 1) check_dropped_contacts();    // not in minimization (no book)
     DustHistoryRestart::post_neighbor();
   }
   void setup_post_neighbor() override
