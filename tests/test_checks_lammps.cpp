@@ -119,7 +119,8 @@ TEST(ChecksTest, UnresolvedBreakStopsAndFastBreakRuns)
 // re-neighboring before the pair sees it break: fix NEIGH_HISTORY would drop its row and the book would miss the
 // break (U_N(-delta_c)) silently.  The history fix stops the run naming the two atoms (fix_neigh_history_dust.h).
 // Two bound ice monomers (delta0) pulled apart at 5 delta_c per step (dt = T_n/50) with a skin of 0.2 delta_c:
-// the pair leaves the list in one step; with a skin of 50 delta_c the pair sees the break and books it.
+// the pair leaves the list in one step; with a skin of 50 delta_c the pair sees the break and books it.  A contact
+// whose atom is moved away between runs is not checked (docs/pair_dust_jkr.rst, Checks).
 TEST(ChecksTest, ContactLeavingTheNeighborListInOneStepStops)
 {
   const auto sc = ice.scales();
@@ -133,19 +134,27 @@ TEST(ChecksTest, ContactLeavingTheNeighborListInOneStepStops)
   l.push_back("run 5 post no");
   expect_error(l, "Pair dust/jkr: the contact of atoms 1 and 2 left the neighbor cutoff");
 
-  Lmp L;
-  L.cmds(lines(50.0 * sc.delta_c));
-  L.cmds({"thermo 0", "run 0 post no"});
-  const double e0 = L.equal("c_e[6]");
-  L.cmd("run 5 post no");
-  printf("[ checks ] torn apart at %.3g m/s: breaking entry %.6f E_hyst, separation %.3g delta_c, closure %.3g of "
-         "the kinetic energy\n", v, L.equal("c_e[3]") / ice.e_hyst(), (L.equal("v_sep") - 2 * ice.r) / sc.delta_c,
-         std::fabs(L.equal("c_e[6]") - e0) / L.equal("c_e[1]"));
-  EXPECT_GT(L.equal("v_sep"), 2.0 * ice.r + 10.0 * sc.delta_c);    // apart
-  EXPECT_NEAR(L.equal("c_e[3]"), ice.e_hyst(), 1e-6 * ice.e_hyst());    // the break, booked (E_hyst to 6 digits)
-  // E_tot(0) holds the start state's velocity-Verlet fluctuation E - H~ ~ (omega dt)^2/12 of its kinetic energy
-  // (T_n/50; measured 2.6e-3), which the break leaves behind
-  EXPECT_LT(std::fabs(L.equal("c_e[6]") - e0), 5e-3 * L.equal("c_e[1]"));
+  {
+    Lmp L;
+    L.cmds(lines(50.0 * sc.delta_c));
+    L.cmds({"thermo 0", "run 0 post no"});
+    const double e0 = L.equal("c_e[6]");
+    L.cmd("run 5 post no");
+    printf("[ checks ] torn apart at %.3g m/s: breaking entry %.6f E_hyst, separation %.3g delta_c, closure %.3g of "
+           "the kinetic energy\n", v, L.equal("c_e[3]") / ice.e_hyst(), (L.equal("v_sep") - 2 * ice.r) / sc.delta_c,
+           std::fabs(L.equal("c_e[6]") - e0) / L.equal("c_e[1]"));
+    EXPECT_GT(L.equal("v_sep"), 2.0 * ice.r + 10.0 * sc.delta_c);    // apart
+    EXPECT_NEAR(L.equal("c_e[3]"), ice.e_hyst(), 1e-6 * ice.e_hyst());    // the break, booked (E_hyst to 6 digits)
+    // E_tot(0) holds the start state's velocity-Verlet fluctuation E - H~ ~ (omega dt)^2/12 of its kinetic energy
+    // (T_n/50; measured 2.6e-3), which the break leaves behind
+    EXPECT_LT(std::fabs(L.equal("c_e[6]") - e0), 5e-3 * L.equal("c_e[1]"));
+  }
+
+  // a contact whose atom is moved away between runs (displace_atoms) is not checked: the next run goes on
+  Lmp M;
+  M.cmds(two_monomer_setup(ice.r, ice.rho, -sc.delta0, 0.0, dt, "dust/jkr", "ice_wada2007"));
+  M.cmds({"thermo 0", "run 2 post no", "displace_atoms b move 1e-6 0 0 units box", "run 5 post no"});
+  EXPECT_GT(M.equal("v_sep"), 2.0 * ice.r + 5e-7);
 }
 
 // [6] the same at a wall (500 m/s: the break is not resolved), and an impact so fast (1000 m/s) that the atom's

@@ -108,8 +108,8 @@ int sticking_misses(const std::string &events, double steps_per_Tn, double tol)
 // The located scheme (shadow-energy creation and break, the break's H~ from the backward path past the fold;
 // dust_core_events.h) over 16 contact phases: restitution at 1.5 v_s within 1e-4 at T_n/30 (issue 15's target)
 // and 2.5e-7 at T_n/120, fitted order >= 3 (measured here 1.1e-5, 7.2e-7, 6.3e-8, order 3.7; to T_n/480 it
-// flattens below 1e-7, bench/events/run.py; with the closed-form fold terms before: 1.3e-3, 2.1e-4, 3.5e-5, order 2.6; the step scheme: 6.6e-2 ...
-// 2.2e-2, order 0.9)
+// flattens below 1e-7, bench/events/run.py; with the closed-form fold terms before: 1.3e-3, 2.1e-4, 3.5e-5,
+// order 2.6; the step scheme: 6.6e-2 ... 2.2e-2, order 0.9)
 TEST(EventsLammpsTest, LocatedRestitutionOverSixteenPhasesSecondOrder)
 {
   const RestitutionAccuracy a = restitution_accuracy("located");

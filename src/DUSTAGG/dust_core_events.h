@@ -143,10 +143,11 @@ DUST_INLINE double zeta_minus_half(double a)
       1.0 / (9216.0 * x2 * x2 * rx);
 }
 
-/* The singular part of H~ - E at the last contact sample before a fold, in closed form (the unresolved break's
-   H~, below): with the samples e_j = w dt (phi + j) of the path, the trapezoid errors of the integral of A e^{1/2}
-   summed from far (where the smooth relation holds) to the last sample are A (w dt)^{3/2} [(2/3) phi^{3/2} -
-   phi^{1/2}/2 + zeta(-1/2, phi)] beyond the smooth k u^2 dt^2/12 term, whose k = A/(2 e^{1/2}) diverges there. */
+/* The singular part of H~ - E at the last contact sample before a fold, in closed form (for
+   shadow_energy_closed_form, below): with the samples e_j = w dt (phi + j) of the path, the trapezoid errors of
+   the integral of A e^{1/2} summed from far (where the smooth relation holds) to the last sample are
+   A (w dt)^{3/2} [(2/3) phi^{3/2} - phi^{1/2}/2 + zeta(-1/2, phi)] beyond the smooth k u^2 dt^2/12 term, whose
+   k = A/(2 e^{1/2}) diverges there. */
 DUST_INLINE double fold_shadow_energy(double A, double wdt, double phi)
 {
   const double rp = sqrt(phi);
@@ -170,13 +171,15 @@ DUST_INLINE double break_force(double phi, double F_break, double A, double wdt)
    per step by the trapezoid error of the integral of F over the step, which the path reproduces.  A last sample
    in compression (delta_{n-1} >= 0: the step jumps the whole tensile branch) is read as it is; else the path goes
    back to the first sample in compression (delta >= 0, the far side of the tensile branch, which also keeps it after
-   the contact's creation) or FOLD_BACK_STEPS steps (the path is the isolated pair's: in an aggregate, the fewer steps the closer to the real
-   one).  Measured (two silicate monomers, 16 phases, 1.05 to 10 v_s, a 1-D model of the scheme): the restitution
+   the contact's creation) or FOLD_BACK_STEPS steps (the path is the isolated pair's: in an aggregate, the fewer
+   steps the closer to the real one).  Measured (two silicate monomers, 16 phases, 1.05 to 10 v_s, a 1-D model of the scheme): the restitution
    error at T_n/30 falls from 1.7e-3 ... 5.2e-3 (the closed form below) to 4e-5 ... 2e-4, order > 3 to T_n/480. */
 constexpr int FOLD_BACK_STEPS = 4;
+// the smooth relation (its dt^2 series) means something only where the step resolves the contact: omega dt <= 1
+DUST_INLINE bool smooth_relation_resolved(double k, double inv_mu, double dt) { return dt * dt * k * inv_mu <= 1.0; }
 template <class Normal>
 DUST_INLINE double shadow_energy_before_fold(double delta_last, double u_half, double F_last, const ContactScales &sc,
-                                             double inv_mu, double dt, double &omega_dt2)
+                                             double inv_mu, double dt, bool &resolved)
 {
   double d = delta_last, uh = u_half, F = F_last;
   for (int j = 0; j < FOLD_BACK_STEPS && d < 0.0; ++j) {
@@ -189,13 +192,13 @@ DUST_INLINE double shadow_energy_before_fold(double delta_last, double u_half, d
   }
   const NormalState ns = Normal::evaluate(d, sc);
   const double um = uh - dt * F * inv_mu, uf = 0.5 * (um + uh), k = Normal::stiffness(ns, sc);
-  omega_dt2 = dt * dt * k * inv_mu;    // (omega dt)^2 of the sample the smooth relation is read at
+  resolved = smooth_relation_resolved(k, inv_mu, dt);    // at the sample the smooth relation is read at
   return 0.5 * um * uh / inv_mu + ns.energy + dt * dt * (F * F * inv_mu + k * uf * uf) / 12.0;
 }
 
 /* H~ at the last contact sample n-1 in closed form, for laws without a fold (DMT; the JKR law reads it from the
    backward path, which measured 100x closer on a break step that jumps the whole tensile branch, 1 m/s at
-   T_fast/30): E_{n-1} = mu u_{n-3/2} u_{n-1/2}/2 + U_{n-1} (u_{n-3/2} = u -
+   T_n/30): E_{n-1} = mu u_{n-3/2} u_{n-1/2}/2 + U_{n-1} (u_{n-3/2} = u -
    dt F_last/mu) plus the smooth term with the fold's linear stiffness B and the leading fold sum,
    H~ = E_{n-1} + dt^2 (F_last^2/mu + B w^2)/12 - fold_shadow_energy, w dt = delta_{n-1} - delta_n. */
 DUST_INLINE double shadow_energy_closed_form(double u, double F_last, double U_last, double wdt, double phi,
@@ -221,8 +224,8 @@ DUST_INLINE double shadow_break_force(double u, double H, double U_break, double
    and E_tot - E_tot(0) holds Verlet's instantaneous E - H~ of the live contacts only.  The discrete works below
    (what the step's kicks did) keep E_tot continuous across the event; the shadow offset added to them, E - H~ at
    the event sample, removes the E - H~ they would freeze in: at a creation the smooth dt^2 (F^2/(24 mu) - k u^2/12)
-   of the full-step energy E = mu u^2/2 + U (with the applied force's half-kicks), at a break H~ (the backward path) minus E at the last contact sample,
-   which next to the fold, where k ~ e^{-1/2}, is O(dt^{3/2}) and made the many-contact closure of order ~1.5
+   of the full-step energy E = mu u^2/2 + U (with the applied force's half-kicks), at a break H~ (the backward
+   path) minus E at the last contact sample, which next to the fold, where k ~ e^{-1/2}, is O(dt^{3/2}) and made the many-contact closure of order ~1.5
    (a closure frozen at each event sample).  Not with damping (no H~ level; the located impulse is applied). */
 DUST_INLINE double creation_shadow_offset(double F_app, double F_n, double k_n, double u_tilde, double inv_mu,
                                           double dt)
@@ -288,8 +291,8 @@ DUST_INLINE double located_break_total(double F_el, double phi, double delta, do
 /* The elastic force of the break step, at the step that detects it: phi from the path, the fold-aware located
    force and the shadow-energy force (above).  last: the normal state at x_{n-1}; F_last the force applied there
    (damping included); u the separation speed u_{n-1/2}.  H~ from the backward path (JKR), in closed form (DMT);
-   shadow: the book's offset H~ - E of the last sample (break_shadow_offset).  With damping the pair does not keep H~ and the located
-   force is applied (measured: the shadow-energy force doubles the restitution error at T_n/30, bench/events). */
+   shadow: the book's offset H~ - E of the last sample (break_shadow_offset).  With damping the pair does not keep
+   H~ and the located force is applied (measured: the shadow-energy force doubles the restitution error at T_n/30, bench/events). */
 template <class Normal, class Damping>
 DUST_INLINE double located_break_elastic(double delta_prev, double delta, const NormalState &last, double F_last,
                                          double u, const ContactScales &sc, double inv_mu, double dt, double &phi,
@@ -302,13 +305,13 @@ DUST_INLINE double located_break_elastic(double delta_prev, double delta, const 
   const double wdt = (delta_prev - delta > 0.0) ? delta_prev - delta : 0.0;    // > 0 but for round-off
   const double F_loc = break_force(phi, nb.force, fold.A, wdt);
   if (Damping::enabled) return F_loc;
-  double omega_dt2 = 0.0;
+  bool resolved = true;
   const double H = Normal::beyond_contact
-      ? shadow_energy_before_fold<Normal>(delta_prev, u, F_last, sc, inv_mu, dt, omega_dt2)
+      ? shadow_energy_before_fold<Normal>(delta_prev, u, F_last, sc, inv_mu, dt, resolved)
       : shadow_energy_closed_form(u, F_last, last.energy, wdt, phi, fold, inv_mu, dt);
   // a contact the step does not resolve (omega dt > 1 where H~ is read: its series is meaningless there): the
   // located impulse and the book of the step's works, whose sign the break check reads
-  if (omega_dt2 > 1.0) return F_loc;
+  if (!resolved) return F_loc;
   shadow = break_shadow_offset(H, u, F_last, last.energy, inv_mu, dt);
   return shadow_break_force(u, H, nb.energy, inv_mu, dt, F_loc);
 }
@@ -326,7 +329,7 @@ DUST_INLINE double located_creation_elastic(double delta_prev, double delta, con
   const double F_loc = creation_force(theta, ns.force, Normal::evaluate(0.0, sc).force);
   if (Damping::enabled) return F_loc;
   const double k = Normal::stiffness(ns, sc);
-  if (dt * dt * k * inv_mu > 1.0) return F_loc;    // not resolved (omega dt > 1), as at the break
+  if (!smooth_relation_resolved(k, inv_mu, dt)) return F_loc;    // as at the break
   const double F = shadow_creation_force(u, ns.force, ns.energy, k, inv_mu, dt, F_loc);
   // the full-step speed the following smooth steps carry: u_{n+1/2} - dt F_n/(2 mu)
   shadow = creation_shadow_offset(F, ns.force, k, u + dt * (F - 0.5 * ns.force) * inv_mu, inv_mu, dt);
