@@ -5,25 +5,32 @@
 corrections (issue 15 item 2; docs/Howto_dust.rst, "Energy book").  A mass m on a spring k whose anchor follows
 when the stretch z exceeds z_c (the sliding model of Dominik & Tielens 1995 in one dimension), booked as the
 pair style books a correction: W = (U_trial - U_corrected) - (dt/2)(F_corrected - F_trial) v_{n+1/2}
-(correction_booking).  Closure measured on the modified energy, S = K + U + book - (E - H~), with
-E - H~ = dt^2 (F^2/(24 m) - k_eff v^2/12) (k_eff = k elastic, 0 while slipping), so that the bounded velocity-Verlet
-fluctuation does not hide what the book freezes.  'base': the works alone; 'offset': plus the jump of E - H~ at
-each change between sticking and slipping, +dt^2 k v^2/12 on entering and -dt^2 k v^2/12 on leaving (v the
-half-step velocity), the rule the located events follow (dust_core_events.h).  Measured (m = k = 1, z_c = 0.3,
-v0 = 1, t = 20; the largest |S - S(0)|): base 3.0e-3, 7.6e-4, 1.9e-4, 4.7e-5 at dt = 0.2 ... 0.025 (order 2.0),
-offset 4.5e-5, 2.2e-5, 2.4e-6, 2.3e-7 (orders 1.0, 3.2, 3.4).  The pair style does not apply the offset yet (it needs a per-contact bit for
-'slipping on the last step' and the rate of the displacement along itself).
+(correction_booking).  'base': the works alone (the pair style); 'offset': plus a candidate jump of E - H~ at each
+change between sticking and slipping, +dt^2 k v^2/12 on entering and -dt^2 k v^2/12 on leaving (v the half-step
+velocity), from E - H~ = dt^2 (F^2/(24 m) - k_eff v^2/12) with k_eff = k sticking and 0 slipping.  Two measures of
+the closure, the largest |S - S(0)| over the run:
+  plain     S = K + U + book (what compute dust/energy and the closure benchmarks read);
+  switched  S = K + U + book - (E - H~) with that k_eff, which jumps itself at each change.
+Measured (m = k = 1, z_c = 0.3, v0 = 1, t = 20; dt = 0.2, 0.1, 0.05, 0.025):
+  plain     base   4.5e-4 1.1e-4 2.8e-5 7.0e-6      offset 3.5e-3 8.5e-4 2.2e-4 5.4e-5
+  switched  base   3.0e-3 7.6e-4 1.9e-4 4.7e-5      offset 4.5e-5 2.2e-5 2.4e-6 2.3e-7
+The offset only cancels the switched measure's own jump: on the plain energy it is 8x worse.  A slipping channel
+is a re-anchored spring of the same stiffness on every step, so the smooth-step terms of H~ do not jump (the
+correction's works are the whole book); in the pair style the offset made the 2 x 50 aggregate and the wall
+compression closures 13x and 12x worse at T_fast/30 (sliding inelastic only: 2.2e-4 -> 2.9e-3, 2.9e-4 -> 3.4e-3),
+and so did a per-step jump of the force term dt^2 (F_t^2 - F_c^2)/(12 m) (3e-3 with either sign).  Kept as the
+record of that finding; the pair style books the works.
 
   python3 bench/events/slider_model.py"""
 import math
 
 
-def run(dt, offset, T=20.0, m=1.0, k=1.0, zc=0.3, v0=1.0):
+def run(dt, offset, switched=True, T=20.0, m=1.0, k=1.0, zc=0.3, v0=1.0):
     x, xa, v = 0.0, 0.0, v0
     F, book, prev = -k * (x - xa), 0.0, False
 
     def e_minus_h(F, v, keff):
-        return dt * dt * (F * F / (24 * m) - keff * v * v / 12)
+        return dt * dt * (F * F / (24 * m) - keff * v * v / 12) if switched else 0.0
 
     S0 = 0.5 * m * v * v + 0.5 * k * (x - xa) ** 2 - e_minus_h(F, v, k)
     worst = 0.0
@@ -53,8 +60,9 @@ def run(dt, offset, T=20.0, m=1.0, k=1.0, zc=0.3, v0=1.0):
 
 
 if __name__ == "__main__":
-    for offset in (False, True):
-        errs = [run(dt, offset) for dt in (0.2, 0.1, 0.05, 0.025)]
-        orders = [math.log(a / b) / math.log(2.0) for a, b in zip(errs, errs[1:])]
-        print(("offset" if offset else "base  "), " ".join(f"{e:.2e}" for e in errs),
-              " orders", " ".join(f"{o:.2f}" for o in orders))
+    for switched in (False, True):
+        for offset in (False, True):
+            errs = [run(dt, offset, switched) for dt in (0.2, 0.1, 0.05, 0.025)]
+            orders = [math.log(a / b) / math.log(2.0) for a, b in zip(errs, errs[1:])]
+            print("switched" if switched else "plain   ", "offset" if offset else "base  ",
+                  " ".join(f"{e:.2e}" for e in errs), " orders", " ".join(f"{o:.2f}" for o in orders))
