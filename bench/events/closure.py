@@ -6,6 +6,8 @@
              head-on at VIMP, for a fixed physical time;
   walls      a porous simple-cubic silicate block compressed between a fixed floor and a top wall moving down at
              VWALL (fix wall/dust, periodic in x and y), for a fixed physical time;
+  oblique    two silicate monomers colliding at VIMP with the offset 0.6 (2 r) across (one contact that slides;
+             free before and after, so the final closure is the lasting part alone), for a fixed physical time;
   compression  a random-ballistic-deposition cake (dust_aggregate rbd, ~100 monomers, periodic in x and y) between
              two walls that both move towards each other at VWALL/2 (fix wall/dust vel), for a fixed physical time.
 dt = T_fast/DIV with T_fast = the shortest contact period of compute dust/scales (sliding).  Closure: the largest
@@ -93,6 +95,21 @@ def compression(L, events):
         L.cmd(c)
 
 
+def oblique(L, events):
+    # two monomers 2e-8 m apart approaching at VIMP, offset 0.6 (2 r) across: one oblique contact that slides,
+    # free before and after (E - H~ = 0 at both ends: the final closure is the lasting part alone)
+    common(L, events)
+    x, b = r + 1e-8, 0.6 * r
+    for c in ["boundary f f f", "region box block -8e-6 8e-6 -8e-6 8e-6 -8e-6 8e-6 units box", "create_box 1 box",
+              f"create_atoms 1 single {-x!r} {-b!r} 0 units box", f"create_atoms 1 single {x!r} {b!r} 0 units box",
+              f"set type 1 diameter {2 * r!r}", f"set type 1 density {rho}", "group a id 1", "group b id 2",
+              f"velocity a set {0.5 * args.vimp} 0 0 units box", f"velocity b set {-0.5 * args.vimp} 0 0 units box",
+              f"pair_style dust/jkr {evkw(events)} dtcheck warn", f"pair_coeff * * {mat} silicate_seizinger2012",
+              "neighbor 1e-7 bin", "neigh_modify delay 0 every 1 check yes", "fix nve all nve/sphere",
+              "fix orient all dust/orient"]:
+        L.cmd(c)
+
+
 def t_fast(build):
     L = Lmp()
     build(L, args.events.split(",")[0])
@@ -106,7 +123,7 @@ def t_fast(build):
 
 rows = []
 for scene_name in args.scenes.split(","):
-    build = {"aggregate": aggregate, "walls": walls, "compression": compression}[scene_name]
+    build = {"aggregate": aggregate, "walls": walls, "compression": compression, "oblique": oblique}[scene_name]
     T = t_fast(build)
     for events in args.events.split(","):
         for div in [int(d) for d in args.divs.split(",")]:

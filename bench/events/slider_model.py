@@ -20,9 +20,48 @@ correction's works are the whole book); in the pair style the offset made the 2 
 compression closures 13x and 12x worse at T_fast/30 (sliding inelastic only: 2.2e-4 -> 2.9e-3, 2.9e-4 -> 3.4e-3),
 and so did a per-step jump of the force term dt^2 (F_t^2 - F_c^2)/(12 m) (3e-3 with either sign).  Kept as the
 record of that finding; the pair style books the works.
+Free before and after (contact_window: made at t = 1, broken at t = 9, E - H~ = 0 at both ends) the works close
+to round-off (|closure| < 1e-14 of the dissipated at every dt), while the jumps of the force term of H~ at the
+corrections, dt^2 (F_t^2 - F_c^2)/(12 m), add up to 8.0e-3, 1.8e-3, 4.4e-4 of it: for a quadratic spring the
+scheme conserves E_half = m v_{n-1/2} v_{n+1/2}/2 + U exactly and the works are its jumps, so neither candidate
+offset belongs in the book.  What the pair style keeps at T_fast/30 on an oblique two-monomer impact
+(bench/events/closure.py --scenes oblique) comes from the nonlinear parts (JKR normal force, contact geometry).
 
   python3 bench/events/slider_model.py"""
 import math
+
+
+def contact_window(dt, T_on=1.0, T_off=9.0, m=1.0, k=1.0, zc=0.3, v0=1.0, T=12.0):
+    """the slider free before and after: a contact made at t = T_on (anchor at the mass, z = 0) and broken at
+    T_off, the break booked as a correction to nothing (as the pair style books a break's tangential springs).
+    Returns (E + book - E(0), the sum of the force-term jumps dt^2 (F_t^2 - F_c^2)/(12 m) of the corrections, book)."""
+    x, xa, v, t = 0.0, None, v0, 0.0
+    F, book, jsum = 0.0, 0.0, 0.0
+    for _ in range(int(T / dt)):
+        vh = v + 0.5 * dt * F / m
+        x += dt * vh
+        t += dt
+        on = T_on <= t < T_off
+        if on and xa is None:
+            xa = x
+        if on:
+            z = x - xa
+            Ft, Ut = -k * z, 0.5 * k * z * z
+            F = Ft
+            if abs(z) > zc:
+                xa = x - math.copysign(zc, z)
+                z = x - xa
+                F, Uc = -k * z, 0.5 * k * z * z
+                book += (Ut - Uc) - 0.5 * dt * (F - Ft) * vh
+                jsum += dt * dt * (Ft * Ft - F * F) / (12 * m)
+        else:
+            if xa is not None:
+                z = x - xa
+                book += 0.5 * k * z * z - 0.5 * dt * (k * z) * vh
+                xa = None
+            F = 0.0
+        v = vh + 0.5 * dt * F / m
+    return 0.5 * m * v * v + book - 0.5 * m * v0 * v0, jsum, book
 
 
 def run(dt, offset, switched=True, T=20.0, m=1.0, k=1.0, zc=0.3, v0=1.0):
@@ -60,6 +99,9 @@ def run(dt, offset, switched=True, T=20.0, m=1.0, k=1.0, zc=0.3, v0=1.0):
 
 
 if __name__ == "__main__":
+    for dt in (0.2, 0.1, 0.05, 0.025):
+        err, jsum, book = contact_window(dt)
+        print(f"free ends dt {dt}: closure {err / book:+.1e} of the dissipated, force-term jumps {jsum / book:.2e}")
     for switched in (False, True):
         for offset in (False, True):
             errs = [run(dt, offset, switched) for dt in (0.2, 0.1, 0.05, 0.025)]
