@@ -85,7 +85,7 @@ template <class DeviceType, class Normal, class Damping, class Rolling, int CH> 
     const int hw = layout.size;
     const double r = radius[i];
     const double xi[3] = {x(i, 0), x(i, 1), x(i, 2)};
-    // the image shift of the atom (Domain::unmap), applied below only along each wall's plane, as fix wall/dust does
+    // the image shift of the atom (Domain::unmap), applied below only along each wall's plane (wall_plane_unwrap)
     double sh[3] = {0.0, 0.0, 0.0};
     if (periodic) {
       const imageint im = image[i];
@@ -124,8 +124,7 @@ template <class DeviceType, class Normal, class Damping, class Rolling, int CH> 
       }
       WallContactInput in;
       double xu[3];
-      const double sn = sh[0] * wl.nw[0] + sh[1] * wl.nw[1] + sh[2] * wl.nw[2];
-      for (int d = 0; d < 3; ++d) xu[d] = xi[d] + (sh[d] - sn * wl.nw[d]);
+      wall_plane_unwrap(xi, sh, wl.nw, xu);
       in.x = xu;
       for (int d = 0; d < 3; ++d) in.vr[d] = v(i, d) - wl.vw[d];
       in.q = qi;

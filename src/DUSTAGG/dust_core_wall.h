@@ -31,6 +31,16 @@ struct WallLayout {
   int damp, ptr, anchor, twist, size;
 };
 
+/* The position a wall contact sees: x unwrapped along the wall plane only, x + (sh - (sh.nw) nw) with sh the
+   atom's periodic image shift (Domain::unmap(x) - x).  The sliding anchor (a point of the plane, stored relative
+   to the wall point) stays valid when the atom is wrapped across a periodic boundary parallel to the wall; the
+   shift along the normal is dropped, so the normal distance is that of x itself. */
+DUST_INLINE void wall_plane_unwrap(const double *x, const double *sh, const double *nw, double *xu)
+{
+  const double sn = sh[0] * nw[0] + sh[1] * nw[1] + sh[2] * nw[2];
+  for (int d = 0; d < 3; ++d) xu[d] = x[d] + (sh[d] - sn * nw[d]);
+}
+
 struct WallContactInput {
   const double *x;       // particle position
   double vr[3];          // particle velocity minus wall velocity

@@ -440,9 +440,7 @@ template <class Normal, class Damping, class Rolling, int CH> void FixWallDust::
   int *type = atom->type, *mask = atom->mask;
   imageint *image = atom->image;
   const int nlocal = atom->nlocal, ntp1 = atom->ntypes + 1;
-  // the contact sees the atom's position unwrapped along the wall plane: its sliding anchor (a point of the plane,
-  // stored relative to the wall point) stays valid when the atom is wrapped across a periodic boundary parallel
-  // to the wall; the image shift along the normal is dropped, so the normal distance is that of x itself
+  // the contact sees the atom's position unwrapped along the wall plane (wall_plane_unwrap)
   const bool any_periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   double xu[3];
   const bool history_update = (update->setupflag == 0);
@@ -493,9 +491,8 @@ template <class Normal, class Damping, class Rolling, int CH> void FixWallDust::
       WallContactInput in;
       if (any_periodic) {
         domain->unmap(x[i], image[i], xu);
-        double sh[3] = {xu[0] - x[i][0], xu[1] - x[i][1], xu[2] - x[i][2]};
-        const double sn = dot3(sh, nw);
-        for (int d = 0; d < 3; ++d) xu[d] = x[i][d] + (sh[d] - sn * nw[d]);
+        const double sh[3] = {xu[0] - x[i][0], xu[1] - x[i][1], xu[2] - x[i][2]};
+        wall_plane_unwrap(x[i], sh, nw, xu);
         in.x = xu;
       } else {
         in.x = x[i];
