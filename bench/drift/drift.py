@@ -10,15 +10,12 @@ Writes drift.csv, drift_summary.csv and drift.png into --out (default bench/drif
 
   /usr/bin/python3 bench/drift/drift.py --plugin build/dustaggplugin.so [--lmp LMP] [--steps 10000000]
 """
-import argparse, csv, glob, os, re, subprocess, sys, time
+import argparse, csv, os, re, subprocess, sys, time
 
 here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.dirname(os.path.dirname(here))
-
-
-def default_lmp():
-    c = sorted(glob.glob(os.path.expanduser("~/.cache/dustagg/lammps-20250204*/bin/lmp")))
-    return c[0] if c else "lmp"
+sys.path.insert(0, os.path.dirname(here))
+from benchutil import default_lmp  # noqa: E402
 
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)

@@ -16,10 +16,12 @@ Writes scaling.csv (timings, efficiency), scaling_series.csv (the observables pe
 relative difference to the 1-rank run of the same mode and size) and scaling.png.  Efficiency: strong
 t(1) / (K t(K)), weak t(1) / t(K).  The same script runs on CPU ranks with the OpenMP backend ('-k on t 1'), which
 is how it is checked on the development machine."""
-import argparse, csv, os, re, subprocess, sys, tempfile, time
+import argparse, os, re, subprocess, sys, tempfile, time
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(here), "kokkos"))
+sys.path.insert(0, os.path.dirname(here))
+from benchutil import write_rows  # noqa: E402
 from scenes import scene_commands  # noqa: E402
 from scenes import porous_approach  # noqa: E402
 from ice import a, period  # noqa: E402
@@ -86,13 +88,7 @@ def parse(out):
 
 
 def write(fn, table):
-    keys = []
-    for row in table:
-        keys += [k for k in row if k not in keys]
-    with open(os.path.join(args.out, fn), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys)
-        w.writeheader()
-        w.writerows(table)
+    write_rows(os.path.join(args.out, fn), table)
 
 
 rows, series_rows = [], []

@@ -16,15 +16,12 @@ bench/stability/results).
 
   /usr/bin/python3 bench/stability/envelope.py --plugin build/dustaggplugin.so [--lmp LMP] [--quick]
 """
-import argparse, csv, glob, math, os, re, resource, subprocess, sys, tempfile, time
+import argparse, csv, math, os, re, resource, subprocess, sys, tempfile, time
 
 here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.dirname(os.path.dirname(here))
-
-
-def default_lmp():
-    c = sorted(glob.glob(os.path.expanduser("~/.cache/dustagg/lammps-20250204*/bin/lmp")))
-    return c[0] if c else "lmp"
+sys.path.insert(0, os.path.dirname(here))
+from benchutil import default_lmp  # noqa: E402
 
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)

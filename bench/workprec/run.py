@@ -29,7 +29,9 @@ import argparse, csv, math, os, sys, time
 here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.dirname(os.path.dirname(here))
 sys.path.insert(0, here)
+sys.path.insert(0, os.path.dirname(here))
 import lmp_lib, scenes    # noqa: E402
+from benchutil import write_rows    # noqa: E402
 from scenes import VARIANTS    # noqa: E402
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -76,13 +78,7 @@ t_start = time.time()
 
 
 def write(name, rows):
-    keys = []
-    for r in rows:
-        keys += [k for k in r if k not in keys]
-    with open(os.path.join(a.out, name), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys)
-        w.writeheader()
-        w.writerows(rows)
+    write_rows(os.path.join(a.out, name), rows)
 
 
 def fit_order(xs, ys):
