@@ -289,6 +289,15 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
   if (CH) {
     // the order of Seizinger et al. (2012): sliding, then rolling correction on the updated pointers, store the
     // pointers, then forces and torques; twisting integrated (midpoint) and clamped
+    // the twist increment first: its square root and division then overlap the pointer work (the same arithmetic)
+    double dphi = 0.0;
+    if ((CH & CH_TWIST) && in.history_update && had) {
+      // midpoint rule with omega(t+dt/2) and the mid-step normal from x_n = x_{n+1} - dt v_{n+1/2}
+      double nm[3];
+      for (int k = 0; k < 3; ++k) nm[k] = 2.0 * r * nab[k] - dt * s * vr[k];
+      const double wab[3] = {in.wa[0] - in.wb[0], in.wa[1] - in.wb[1], in.wa[2] - in.wb[2]};
+      dphi = dt * dot3(wab, nm) / sqrt(dot3(nm, nm));
+    }
     TangentialOut o;
     tangential_zero(o);
     if (POINTERS) {
@@ -316,11 +325,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
     if (CH & CH_TWIST) {
       double phi = s * h[L.twist];
       if (in.history_update && had) {
-        // midpoint rule with omega(t+dt/2) and the mid-step normal from x_n = x_{n+1} - dt v_{n+1/2}
-        double nm[3];
-        for (int k = 0; k < 3; ++k) nm[k] = 2.0 * r * nab[k] - dt * s * vr[k];
-        const double wab[3] = {in.wa[0] - in.wb[0], in.wa[1] - in.wb[1], in.wa[2] - in.wb[2]};
-        phi += dt * dot3(wab, nm) / sqrt(dot3(nm, nm));
+        phi += dphi;
         out.book[Book::TWIST] += w * correct_twisting(phi, tp);
         h[L.twist] = s * phi;
       }
