@@ -202,15 +202,78 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::compute(int efla
     d_quat = k_quat_copy.template view<DeviceType>();
   }
 
+  // radii after each re-neighboring (check_radii_vs_cutoff names the atom: error->one, this rank only)
+  if (neighbor->ago == 0 && device_radii_over_cutoff() > 0) {
+    atomKK->sync(Host, RADIUS_MASK | TYPE_MASK | TAG_MASK);
+    check_radii_vs_cutoff();
+  }
   dispatch_laws(normal_law, damping_law, rolling_law, events_mode, [&](auto n, auto d, auto r) {
     this->template launch_channels<decltype(n), decltype(d), decltype(r)>();
   });
+  // the finite state on the nancheck steps: a device count on all ranks, the host's report (check_finite, which
+  // names the atoms) only where it is not zero.  (The overlap checks of the CPU style read the host neighbor list:
+  // not run by the kk style.)
+  if (nancheck == NANCHECK_EVERY || (nancheck == NANCHECK_ENERGY && eflag_either)) {
+    int mine = device_nonfinite_count();
+    int all = 0;
+    MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_SUM, world);
+    if (all > 0) {
+      atomKK->sync(Host, X_MASK | V_MASK | OMEGA_MASK | F_MASK | TORQUE_MASK | TAG_MASK);
+      check_finite();
+    }
+  }
   // compute pair reads pvector on the steps that tally energies
   if (evflag && pvector_read) {
     flush_book(fix_book->book);
     for (int k = 0; k < NBOOK; ++k) pvector[k] = fix_book->book[k];
   }
   Kokkos::Profiling::popRegion();
+}
+
+template <class DeviceType> int PairDustJKRKokkos<DeviceType>::device_radii_over_cutoff()
+{
+  const int nt = atom->ntypes + 1;
+  Kokkos::View<double *, DeviceType> d_maxrad("dust/jkr/kk:maxrad_cut", nt);
+  auto h_maxrad = Kokkos::create_mirror_view(d_maxrad);
+  for (int t = 0; t < nt; ++t) h_maxrad(t) = maxrad_cut[t];
+  Kokkos::deep_copy(d_maxrad, h_maxrad);
+  atomKK->sync(execution_space, RADIUS_MASK | TYPE_MASK);
+  auto d_radius = atomKK->k_radius.template view<DeviceType>();
+  auto d_type = atomKK->k_type.template view<DeviceType>();
+  int n = 0;
+  Kokkos::parallel_reduce(
+      "dust/jkr/kk:radii", Kokkos::RangePolicy<typename DeviceType::execution_space>(0, atom->nlocal),
+      KOKKOS_LAMBDA(const int i, int &c) {
+        if (d_radius(i) > d_maxrad(d_type(i)) * (1.0 + 1.0e-12)) ++c;
+      },
+      n);
+  return n;
+}
+
+template <class DeviceType> int PairDustJKRKokkos<DeviceType>::device_nonfinite_count()
+{
+  atomKK->sync(execution_space, X_MASK | V_MASK | OMEGA_MASK | F_MASK | TORQUE_MASK);
+  auto x = atomKK->k_x.template view<DeviceType>();
+  auto v = atomKK->k_v.template view<DeviceType>();
+  auto w = atomKK->k_omega.template view<DeviceType>();
+  auto f = atomKK->k_f.template view<DeviceType>();
+  auto tq = atomKK->k_torque.template view<DeviceType>();
+  auto q = d_quat;
+  const bool with_quat = channels && q.extent(0) > 0;
+  int n = 0;
+  Kokkos::parallel_reduce(
+      "dust/jkr/kk:nancheck", Kokkos::RangePolicy<typename DeviceType::execution_space>(0, atom->nlocal),
+      KOKKOS_LAMBDA(const int i, int &c) {
+        bool ok = true;
+        for (int k = 0; k < 3; ++k)
+          ok = ok && Kokkos::isfinite(x(i, k)) && Kokkos::isfinite(v(i, k)) && Kokkos::isfinite(w(i, k)) &&
+              Kokkos::isfinite(f(i, k)) && Kokkos::isfinite(tq(i, k));
+        if (with_quat)
+          for (int k = 0; k < 4; ++k) ok = ok && Kokkos::isfinite(q(i, k));
+        if (!ok) ++c;
+      },
+      n);
+  return n;
 }
 
 namespace LAMMPS_NS {

@@ -73,6 +73,10 @@ template <class DeviceType> class PairDustJKRKokkos : public PairDustJKR, public
   // nvcc requires of functions that hold device lambdas
   template <class Normal, class Damping, class Rolling> void launch_channels();
   template <class Normal, class Damping, class Rolling, int CH> void launch();
+  // the checks of the CPU style as device reductions (the host's named error only where one fails): owned atoms
+  // larger than the radius their type's cutoff assumed, and a non-finite x, v, omega, quaternion, f or torque
+  int device_radii_over_cutoff();
+  int device_nonfinite_count();
 
  protected:
   bool contact_flag(int i, int j, double **hist_out) override;
