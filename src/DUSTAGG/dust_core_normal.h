@@ -82,7 +82,10 @@ DUST_INLINE double jkr_energy_ratio(double s) { return jkr_energy_ratio(s, sqrt(
    the exact root, relative error < 5e-10); above, the smaller of the two one-term bounds (above the root) refined
    once by the fixed point t = sqrt(e/(c2 + c3 t + 3 t^2)) (now below it).  Newton then converges quadratically
    with an error after a step of at most 1.5 step^2/t (t h''/(2 h') lies in [1/2, 3/2]), so a step below 1e-8 t
-   leaves an error < 2e-16 t and ends the loop: one step from the polynomial start, about 4 from the other.
+   leaves an error < 2e-16 t and ends the loop: about 4 steps from the bounds.  From the polynomial start one
+   step suffices (below 5e-10 t), taken without a division: h/h' = u H R with H = h/u^2 and R ~ u/h' a second
+   polynomial in the same x (degree 12, relative error < 4e-8, so the step is Newton's to 2e-17 t; the division's
+   latency was the largest single cost of the contact after the square roots).
    Returns y = sqrt(a/a0) (jkr_contact_radius_ratio returns s = y^2). */
 DUST_FORCE_INLINE double jkr_contact_radius_sqrt_ratio(double e)
 {
@@ -97,12 +100,26 @@ DUST_FORCE_INLINE double jkr_contact_radius_sqrt_ratio(double e)
                      p6 = 0.00072216903535997953, p7 = -0.00032840975515213694, p8 = 0.00015400819167155075,
                      p9 = -6.9251840009800154e-05, p10 = 2.5133077041264838e-05, p11 = -1.2546371884525341e-05,
                      p12 = 1.042873508692667e-05, p13 = -3.8402409399753064e-06;
+    // R ~ 1/(P (12 t^2 + 3 c3 t + 2 c2)) = u/h'(t) at t = u P (degree 12, relative error < 4e-8)
+    constexpr double w0 = 0.13064795453819508, w1 = -0.04286790151989036, w2 = 0.019980082815661195,
+                     w3 = -0.010013926503954919, w4 = 0.005143692807382809, w5 = -0.002651391668500576,
+                     w6 = 0.0013771927385711454, w7 = -0.0007591264605484631, w8 = 0.00038423683380415884,
+                     w9 = -0.00011580229861082612, w10 = 6.584702142512141e-05, w11 = -9.831559202604296e-05,
+                     w12 = 4.423805002187396e-05;
     const double u = sqrt(e);
     const double x = u * (2.0 / 3.0) - 1.0, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
     const double q0 = p0 + p1 * x, q1 = p2 + p3 * x, q2 = p4 + p5 * x, q3 = p6 + p7 * x;
     const double q4 = p8 + p9 * x, q5 = p10 + p11 * x, q6 = p12 + p13 * x;
     const double r0 = q0 + q1 * x2, r1 = q2 + q3 * x2, r2 = q4 + q5 * x2;
-    t = u * ((r0 + r1 * x4) + (r2 + q6 * x4) * x8);
+    const double P = (r0 + r1 * x4) + (r2 + q6 * x4) * x8;
+    const double v0 = w0 + w1 * x, v1 = w2 + w3 * x, v2 = w4 + w5 * x, v3 = w6 + w7 * x, v4 = w8 + w9 * x,
+                 v5 = w10 + w11 * x;
+    const double R = ((v0 + v1 * x2) + (v2 + v3 * x2) * x4) + ((v4 + v5 * x2) + w12 * x4) * x8;
+    // one Newton step t - h/h' with h/h' = u H R, H = h/u^2 = P^2 (3 t^2 + c3 t + c2) - 1 (e = u^2): no division
+    // on the path, the same step as Newton's to a relative 4e-8 of a step below 1e-9 t
+    t = u * P;
+    const double H = P * P * ((3.0 * t + c3) * t + c2) - 1.0;
+    return yb + (t - (u * R) * H);
   } else {
     const double t_quartic = sqrt(sqrt(e / 3.0));
     const double t_quadratic = sqrt(e / c2);
