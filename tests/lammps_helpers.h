@@ -192,6 +192,17 @@ inline std::string write_scratch_file(const std::string &name, const std::string
   return path;
 }
 
+// the message of the error that the command raises ("" if none)
+inline std::string error_of(Lmp &L, const std::string &cmd)
+{
+  try {
+    L.cmd(cmd);
+  } catch (std::exception &e) {
+    return e.what();
+  }
+  return "";
+}
+
 // run the lines; the last must raise an error whose message contains 'expect' (never a crash or a hang)
 inline void expect_error(const std::vector<std::string> &lines, const std::string &expect)
 {
@@ -254,6 +265,43 @@ inline std::vector<std::string> two_monomer_setup(double r, double rho, double g
           "variable sep equal (x[2]-x[1])",
           "variable vr equal vx[2]-vx[1]",
           "thermo 0"};
+}
+
+// the scenes of the non-finite and radius checks (test_checks_lammps, test_kokkos): two ice monomers 2e-9 m apart
+// at 1 m/s on which fix addforce puts an infinite force from step 4 on (no re-neighboring within the run, which
+// would stop on the coordinates first) ...
+inline std::vector<std::string> infinite_force_setup(const std::string &nancheck, const std::string &newton = "on")
+{
+  const Ice ice;
+  auto l = two_monomer_setup(ice.r, ice.rho, 2e-9, 1.0, 1e-11, "dust/jkr nancheck " + nancheck, "ice_wada2007", newton);
+  l.push_back("neigh_modify delay 0 every 1000 check no");
+  l.push_back("variable big equal (step>3)*1e308*(1+(step>3)*9)");
+  l.push_back("fix inf a addforce v_big 0 0");
+  return l;
+}
+
+// ... and one ice monomer of type 1 with an empty type 2, into which fix deposit inserts an atom of LAMMPS's default
+// radius 0.5 during the run (larger than the cutoff of type 2 assumed)
+inline std::vector<std::string> two_types_setup(const std::string &newton = "on")
+{
+  const Ice ice;
+  return {"units si", "atom_style sphere", "atom_modify map array", "boundary f f f", "newton " + newton,
+          "comm_modify vel yes", "region box block -2e-6 2e-6 -2e-6 2e-6 -2e-6 2e-6", "create_box 2 box",
+          "create_atoms 1 single 0 0 0 units box", "set type 1 diameter " + num(2 * ice.r), "set type 1 density 1000"};
+}
+inline std::vector<std::string> oversize_deposit_setup(const std::string &newton = "on")
+{
+  auto l = two_types_setup(newton);
+  const std::vector<std::string> more = {"pair_style dust/jkr",
+                                         "pair_coeff * * " + potentials() + " ice_wada2007 ice_wada2007",
+                                         "neighbor 2e-8 bin",
+                                         "fix nve all nve/sphere",
+                                         "fix q all dust/orient",
+                                         "timestep 1e-11",
+                                         "region ins block 1e-6 1.5e-6 -5e-7 5e-7 -5e-7 5e-7 units box",
+                                         "fix dep all deposit 1 2 5 12345 region ins units box"};
+  l.insert(l.end(), more.begin(), more.end());
+  return l;
 }
 
 // gtest main with MPI

@@ -349,10 +349,7 @@ TEST(ChecksTest, NonFiniteStateStops)
   // coordinates) within the run
   for (const std::string mode : {"energy", "every"}) {
     Lmp L;
-    auto l = two_monomer_setup(ice.r, ice.rho, 2e-9, 1.0, 1e-11, "dust/jkr nancheck " + mode, "ice_wada2007");
-    l.push_back("neigh_modify delay 0 every 1000 check no");
-    l.push_back("variable big equal (step>3)*1e308*(1+(step>3)*9)");
-    l.push_back("fix inf a addforce v_big 0 0");
+    auto l = infinite_force_setup(mode);
     l.push_back("thermo 100");
     L.cmds(l);
     std::string msg;
@@ -377,10 +374,7 @@ TEST(ChecksTest, NonFiniteStateStops)
 // the cutoff of an empty type
 TEST(ChecksTest, CutoffOfTypesWithoutAtoms)
 {
-  const std::vector<std::string> two_types = {
-      "units si", "atom_style sphere", "atom_modify map array", "boundary f f f", "comm_modify vel yes",
-      "region box block -2e-6 2e-6 -2e-6 2e-6 -2e-6 2e-6", "create_box 2 box",
-      "create_atoms 1 single 0 0 0 units box", "set type 1 diameter " + num(2 * ice.r), "set type 1 density 1000"};
+  const std::vector<std::string> two_types = two_types_setup();
   {
     Lmp L;
     L.cmds(two_types);
@@ -402,11 +396,7 @@ TEST(ChecksTest, CutoffOfTypesWithoutAtoms)
   {
     // fix deposit inserts atoms with LAMMPS's default radius 0.5 during the run
     Lmp L;
-    L.cmds(two_types);
-    L.cmds({"pair_style dust/jkr", "pair_coeff * * " + potentials() + " ice_wada2007 ice_wada2007",
-            "neighbor 2e-8 bin", "fix nve all nve/sphere", "fix q all dust/orient", "timestep 1e-11",
-            "region ins block 1e-6 1.5e-6 -5e-7 5e-7 -5e-7 5e-7 units box",
-            "fix dep all deposit 1 2 5 12345 region ins units box"});
+    L.cmds(oversize_deposit_setup());
     std::string msg;
     try {
       L.cmd("run 10 post no");

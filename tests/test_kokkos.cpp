@@ -258,35 +258,14 @@ KOKKOS_TEST(ChecksAsDeviceReductions)
   auto has = [](const std::string &text, const std::string &what) { return text.find(what) != std::string::npos; };
   {
     Lmp L(MPI_COMM_WORLD, false, KK);
-    auto l = two_monomer_setup(ice.r, ice.rho, 2e-9, 1.0, 1e-11, "dust/jkr nancheck every", "ice_wada2007", "off");
-    l.push_back("neigh_modify delay 0 every 1000 check no");
-    l.push_back("variable big equal (step>3)*1e308*(1+(step>3)*9)");
-    l.push_back("fix inf a addforce v_big 0 0");
-    L.cmds(l);
-    std::string msg;
-    try {
-      L.cmd("run 20 post no");
-    } catch (std::exception &e) {
-      msg = e.what();
-    }
+    L.cmds(infinite_force_setup("every", "off"));
+    const std::string msg = error_of(L, "run 20 post no");
     EXPECT_TRUE(has(msg, "non-finite state at step 5: atom 1 (position, velocity")) << msg;
   }
   {
     Lmp L(MPI_COMM_WORLD, false, KK);
-    L.cmds({"units si", "atom_style sphere", "atom_modify map array", "boundary f f f", "newton off",
-            "comm_modify vel yes", "region box block -2e-6 2e-6 -2e-6 2e-6 -2e-6 2e-6", "create_box 2 box",
-            "create_atoms 1 single 0 0 0 units box", "set type 1 diameter " + num(2 * ice.r),
-            "set type 1 density 1000", "pair_style dust/jkr",
-            "pair_coeff * * " + potentials() + " ice_wada2007 ice_wada2007", "neighbor 2e-8 bin",
-            "fix nve all nve/sphere", "fix q all dust/orient", "timestep 1e-11",
-            "region ins block 1e-6 1.5e-6 -5e-7 5e-7 -5e-7 5e-7 units box",
-            "fix dep all deposit 1 2 5 12345 region ins units box"});
-    std::string msg;
-    try {
-      L.cmd("run 10 post no");
-    } catch (std::exception &e) {
-      msg = e.what();
-    }
+    L.cmds(oversize_deposit_setup("off"));
+    const std::string msg = error_of(L, "run 10 post no");
     EXPECT_TRUE(has(msg, "atom 2 of type 2 has radius 0.5, larger than the 0 that the neighbor cutoff")) << msg;
   }
 #endif
