@@ -80,6 +80,11 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::init_style()
   }
   Kokkos::deep_copy(d_material, h_material);
   Kokkos::deep_copy(d_tangential, h_tangential);
+  // the radius each type's cutoff assumes (PairDustJKR::init_style), for the radius check on the device
+  d_maxrad_cut = Kokkos::View<double *, DeviceType>("dust/jkr/kk:maxrad_cut", atom->ntypes + 1);
+  auto h_maxrad_cut = Kokkos::create_mirror_view(d_maxrad_cut);
+  for (int t = 0; t <= atom->ntypes; ++t) h_maxrad_cut(t) = maxrad_cut[t];
+  Kokkos::deep_copy(d_maxrad_cut, h_maxrad_cut);
 
   // contact scales per type pair at the types' radii (where all atoms of a type share one), computed here with
   // the functions the kernel would call
@@ -232,11 +237,7 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::compute(int efla
 
 template <class DeviceType> int PairDustJKRKokkos<DeviceType>::device_radii_over_cutoff()
 {
-  const int nt = atom->ntypes + 1;
-  Kokkos::View<double *, DeviceType> d_maxrad("dust/jkr/kk:maxrad_cut", nt);
-  auto h_maxrad = Kokkos::create_mirror_view(d_maxrad);
-  for (int t = 0; t < nt; ++t) h_maxrad(t) = maxrad_cut[t];
-  Kokkos::deep_copy(d_maxrad, h_maxrad);
+  auto d_maxrad = d_maxrad_cut;
   atomKK->sync(execution_space, RADIUS_MASK | TYPE_MASK);
   auto d_radius = atomKK->k_radius.template view<DeviceType>();
   auto d_type = atomKK->k_type.template view<DeviceType>();
@@ -244,7 +245,7 @@ template <class DeviceType> int PairDustJKRKokkos<DeviceType>::device_radii_over
   Kokkos::parallel_reduce(
       "dust/jkr/kk:radii", Kokkos::RangePolicy<typename DeviceType::execution_space>(0, atom->nlocal),
       KOKKOS_LAMBDA(const int i, int &c) {
-        if (d_radius(i) > d_maxrad(d_type(i)) * (1.0 + 1.0e-12)) ++c;
+        if (radius_beyond_cutoff(d_radius(i), d_maxrad(d_type(i)))) ++c;
       },
       n);
   return n;

@@ -64,6 +64,7 @@ template <class DeviceType> class PairDustJKRKokkos : public PairDustJKR, public
   Kokkos::View<DustAgg::ContactMaterial *, DeviceType> d_material;
   Kokkos::View<TangentialMix *, DeviceType> d_tangential;
   Kokkos::View<DustKK::ScaleEntry *, DeviceType> d_scales;
+  Kokkos::View<double *, DeviceType> d_maxrad_cut;    // per type, the radius the neighbor cutoff assumes
   typename ArrayTypes<DeviceType>::t_float_2d d_quat;
   DAT::tdual_float_2d k_quat_copy;    // only when fix dust/orient is a host style
   Kokkos::View<double[DustAgg::Book::N], DeviceType> d_book;    // this rank's unflushed share of the book

@@ -61,6 +61,10 @@ DUST_FORCE_INLINE void project3(const double *v, const double *nc, double *out)
   for (int k = 0; k < 3; ++k) out[k] = v[k] - vn * nc[k];
 }
 
+// the radius check after re-neighboring (pair dust/jkr and its kk variant): an atom larger than the radius r_cut its
+// type's neighbor cutoff was computed for (a relative round-off margin of 1e-12)
+DUST_INLINE bool radius_beyond_cutoff(double r, double r_cut) { return r > r_cut * (1.0 + 1.0e-12); }
+
 }    // namespace DustAgg
 
 #endif

@@ -281,7 +281,7 @@ void PairDustJKR::check_radii_vs_cutoff()
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; ++i) {
     const int t = type[i];
-    if (radius[i] > maxrad_cut[t] * (1.0 + 1.0e-12))
+    if (radius_beyond_cutoff(radius[i], maxrad_cut[t]))
       error->one(FLERR,
                  "Pair dust/jkr: atom {} of type {} has radius {:.6g}, larger than the {:.6g} that the neighbor "
                  "cutoff of type {} was computed for at the start of the run{} (atoms inserted or grown during a "
