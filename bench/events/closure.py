@@ -14,7 +14,9 @@ dt = T_fast/DIV with T_fast = the shortest contact period of compute dust/scales
 |E_tot(t) - E_tot(0)| over the run (compute dust/energy [6], sampled every 1/100 of the run) divided by the energy
 dissipated over the run (the growth of the book entries breaking + creation + damping + rolling + sliding + twisting
 from the setup to the end; the setup books the creation of the contacts the scene starts with, which is no dissipation).
-Writes closure.csv and closure.png.
+Writes closure.csv and closure.png.  A DIV may be fractional (a sweep such as 28.5,28.8,...,31.5 moves where the
+steps fall against the events); closure_final_signed is the signed final closure, whose mean over such a sweep is
+the lasting part of the closure (free scenes: oblique).
 
   LMP_LIB=... PLUGIN=... python3 bench/events/closure.py [--n 50] [--divs 30,60,120] [--scenes aggregate,compression,walls]
       [--channels "sliding elastic"] [--tag NAME]      (results/closure_NAME.csv and .png; default closure.csv)
@@ -126,7 +128,7 @@ for scene_name in args.scenes.split(","):
     build = {"aggregate": aggregate, "walls": walls, "compression": compression, "oblique": oblique}[scene_name]
     T = t_fast(build)
     for events in args.events.split(","):
-        for div in [int(d) for d in args.divs.split(",")]:
+        for div in [float(d) if "." in d else int(d) for d in args.divs.split(",")]:
             dt = T / div
             n = int(round(args.time / dt))
             L = Lmp()
@@ -147,7 +149,8 @@ for scene_name in args.scenes.split(","):
                 worst = max(worst, abs(L.eq("c_e[6]") - e0))
             cpu = time.process_time() - t0
             diss = sum(L.eq(f"c_e[{k}]") - book0[k] for k in (3, 4, 5, 10, 11, 12))
-            final = abs(L.eq("c_e[6]") - e0)
+            signed = L.eq("c_e[6]") - e0
+            final = abs(signed)
             parts = {nm: (L.eq(f"c_e[{k}]") - book0[k]) / diss for nm, k in (("f_break", 3), ("f_creation", 4), ("f_rolling", 10),
                                                                   ("f_sliding", 11), ("f_twisting", 12), ("wall_work", 13))}
             natoms = L.eq("count(all)")
@@ -155,9 +158,9 @@ for scene_name in args.scenes.split(","):
             rows.append({"scene": scene_name, "channels": args.channels or "all inelastic", "events": events,
                          "Tfast_over_dt": div, "natoms": int(natoms),
                          "steps": 100 * chunk, "E_kin0": k0, "dissipated": diss, "closure_max_rel": worst / diss,
-                         "closure_final_rel": final / diss, "cpu_s": cpu, **parts})
-            print(f"{scene_name:9s} {events:8s} T_fast/{div:<4d} N={int(natoms)} dissipated {diss:.3e} J, "
-                  f"closure max {worst / diss:.3e} final {final / diss:.3e} ({cpu:.1f} s)", flush=True)
+                         "closure_final_rel": final / diss, "closure_final_signed": signed / diss, "cpu_s": cpu, **parts})
+            print(f"{scene_name:9s} {events:8s} T_fast/{div:<5g} N={int(natoms)} dissipated {diss:.3e} J, "
+                  f"closure max {worst / diss:.3e} final {signed / diss:+.3e} ({cpu:.1f} s)", flush=True)
 for scene_name in args.scenes.split(","):
     for events in args.events.split(","):
         sel = [x for x in rows if x["scene"] == scene_name and x["events"] == events]
