@@ -37,7 +37,7 @@ struct WallLayout {
    shift along the normal is dropped, so the normal distance is that of x itself. */
 DUST_INLINE void wall_plane_unwrap(const double *x, const double *sh, const double *nw, double *xu)
 {
-  const double sn = sh[0] * nw[0] + sh[1] * nw[1] + sh[2] * nw[2];
+  const double sn = dot3(sh, nw);
   for (int d = 0; d < 3; ++d) xu[d] = x[d] + (sh[d] - sn * nw[d]);
 }
 
