@@ -165,6 +165,8 @@ for scene_name in args.scenes.split(","):
     for events in args.events.split(","):
         sel = [x for x in rows if x["scene"] == scene_name and x["events"] == events]
         for a, b in zip(sel, sel[1:]):
+            if b["Tfast_over_dt"] < 1.5 * a["Tfast_over_dt"]:
+                continue    # neighbours of a sweep: no order between them
             o = math.log(a["closure_max_rel"] / b["closure_max_rel"]) / math.log(b["Tfast_over_dt"] / a["Tfast_over_dt"])
             print(f"{scene_name} {events}: order T_fast/{a['Tfast_over_dt']} -> /{b['Tfast_over_dt']}: {o:.2f}")
             b["order_from_previous"] = o
