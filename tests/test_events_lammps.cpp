@@ -293,6 +293,56 @@ TEST(EventsLammpsTest, AggregateCollisionClosureSecondOrder)
   EXPECT_GT(order, 1.7);     // measured 2.0; first order was 1.2
 }
 
+// The lasting closure of one sliding contact: two silicate monomers at 5 m/s, offset 0.6 (2 r) across, collide,
+// slide, stick and separate, free before and after, so the final E_tot(end) - E_tot(0) is the lasting part alone.
+// A correction step books the step's work deficit U_n - U_c - (dt/2)(Q_n + Q_c).(v, w) with the state of step n
+// rebuilt (pointer_step_defect); booking only correction_booking() loses the O(dt^3) trapezoid defect of the
+// pointer geometry on every slipping step.  Means over dt x (1 +- 0.05) (the phase of the steps scatters a single
+// run): measured -7.5e-6 and -2.0e-6 of the dissipated at T_fast/60 and /120 over 11 dt each (bench/events/
+// closure.py --scenes oblique, closure_oblique_sweep.csv; without the defect -2.6e-5 and -6.6e-6).
+namespace {
+double oblique_final_closure(double div)
+{
+  const double r = sil.r, x = r + 1e-8, b = 0.6 * r;
+  Lmp L;
+  L.cmds({"units si", "atom_style sphere", "atom_modify map array", "comm_modify vel yes", "boundary f f f",
+          "region box block -8e-6 8e-6 -8e-6 8e-6 -8e-6 8e-6 units box", "create_box 1 box",
+          "create_atoms 1 single " + num(-x) + " " + num(-b) + " 0 units box",
+          "create_atoms 1 single " + num(x) + " " + num(b) + " 0 units box", "set type 1 diameter " + num(2 * r),
+          "set type 1 density " + num(sil.rho), "group a id 1", "group b id 2", "velocity a set 2.5 0 0 units box",
+          "velocity b set -2.5 0 0 units box", "pair_style dust/jkr dtcheck warn",
+          "pair_coeff * * " + potentials() + " silicate_seizinger2012", "neighbor 1e-7 bin",
+          "neigh_modify delay 0 every 1 check yes", "fix nve all nve/sphere", "fix orient all dust/orient",
+          "compute S all dust/scales", "timestep 1e-12", "compute e all dust/energy", "thermo 0", "run 0 post no"});
+  const double dt = L.equal("c_S[1][22]") / div;
+  L.cmd("timestep " + num(dt));
+  L.cmd("run 0 post no");
+  const double e0 = L.equal("c_e[6]");
+  L.cmd("run " + std::to_string((int) std::lround(6e-7 / dt)) + " pre no post no");
+  double diss = 0.0;
+  for (int k : {3, 4, 5, 10, 11, 12}) diss += L.equal("c_e[" + std::to_string(k) + "]");
+  EXPECT_GT(L.equal("c_e[11]"), 0.5 * diss);    // the sliding channel carries the dissipation (measured 0.90)
+  EXPECT_EQ(L.equal("c_e[8]"), 0.0) << "the pair must end free (no sliding spring left)";
+  return (L.equal("c_e[6]") - e0) / diss;
+}
+}    // namespace
+
+TEST(EventsLammpsTest, SlidingContactLastingClosureSecondOrder)
+{
+  double m60 = 0.0, m120 = 0.0;
+  const double f[5] = {0.95, 0.975, 1.0, 1.025, 1.05};
+  for (double x : f) {
+    m60 += oblique_final_closure(60.0 * x) / 5;
+    m120 += oblique_final_closure(120.0 * x) / 5;
+  }
+  const double order = std::log(m60 / m120) / std::log(2.0);
+  printf("[ events ] oblique sliding pair, lasting closure / dissipated (means of 5 dt): T_fast/60 %.3e, "
+         "T_fast/120 %.3e, order %.2f\n", m60, m120, order);
+  EXPECT_LT(std::fabs(m60), 1.5e-5);    // without the step defect -2.6e-5 (sd of the 5-mean 1.7e-6)
+  EXPECT_LT(std::fabs(m120), 4e-6);     // without it -6.6e-6
+  EXPECT_GT(order, 1.5);
+}
+
 // the same with moving walls: a porous silicate block compressed by fix wall/dust at 1 m/s (periodic in x, y)
 namespace {
 std::vector<std::string> wall_compression_scene(const std::string &vwall, const std::string &events = "located")

@@ -89,6 +89,33 @@ DUST_INLINE double rebook_pointer_forces(const double *n1, const double *n2, con
   return booked;
 }
 
+/* The trapezoid defect of the pointer springs over the step n -> n+1 at the trial pointers (o, n1, n2 of this step),
+   eps = U(trial) - U_n + (dt/2) (Q_n + Q(trial)).(v_ab, w_a, w_b), Q = (F1, M1, M2): the state of step n rebuilt
+   exactly (x_n = x_{n+1} - dt v_{n+1/2}, the body-fixed pointers one rotation step back, rotate_step_back).  Velocity
+   Verlet makes the kinetic energy change by the trapezoid work of the applied forces (up to dt^2 |F|^2/8m, which
+   telescopes), so a step that corrects the pointers books U_n - U_c - (dt/2)(Q_n + Q_c).(v, w): its
+   correction_booking minus eps.  Without it the O(dt^3) defect of every step of steady slipping is lost (it
+   telescopes only between corrections): -6e-4 of the sliding work at T_fast/30 on a sliding contact. */
+template <int CH, class Rolling = RollingPointer>
+DUST_INLINE double pointer_step_defect(const double *n1, const double *n2, const PairContactInput &in, double R,
+                                       const TangentialParams &tp, const double *vab, const TangentialOut &o)
+{
+  const double dt = in.dt;
+  const double p[3] = {in.dx[0] - dt * in.vij[0], in.dx[1] - dt * in.vij[1], in.dx[2] - dt * in.vij[2]};
+  const double inv_rp = 1.0 / sqrt(dot3(p, p));
+  const double nabp[3] = {in.s * inv_rp * p[0], in.s * inv_rp * p[1], in.s * inv_rp * p[2]};
+  double n1p[3], n2p[3];
+  rotate_step_back(n1, in.wa, dt, n1p);
+  rotate_step_back(n2, in.wb, dt, n2p);
+  TangentialOut op;
+  tangential_zero(op);
+  pointer_forces<CH, Rolling>(n1p, n2p, nabp, in.ra, in.rb, R, inv_rp, tp, op);
+  double W = 0.0;
+  for (int k = 0; k < 3; ++k)
+    W += (op.F1[k] + o.F1[k]) * vab[k] + (op.M1[k] + o.M1[k]) * in.wa[k] + (op.M2[k] + o.M2[k]) * in.wb[k];
+  return (o.U_r + o.U_s) - (op.U_r + op.U_s) + 0.5 * dt * W;
+}
+
 template <class Normal, class Damping, int CH, class Rolling = RollingPointer>
 DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactScales &sc, const ContactMaterial &cm,
                               const TangentialParams &tp, const ContactLayout &L, double *h, PairContactResult &out)
@@ -176,19 +203,22 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
       out.book[Book::BREAK] += w * Normal::evaluate(delta, sc).energy;
     }
     if (CH) {
-      TangentialOut o;
-      tangential_zero(o);
+      // [events] the pointer springs as a correction to nothing: the work deficit of the step,
+      // U_n - (dt/2) Q_n.(v, w) (correction_booking() to nothing minus pointer_step_defect); the twist spring at the
+      // last step's angle minus the half-kick it gave
+      double U = 0.0;
       if (POINTERS) {
+        TangentialOut o;
+        tangential_zero(o);
         double n1[3], n2[3];
         load_pointers(&h[L.ptr], s, in.Ra, in.Rb, n1, n2);
         pointer_forces<CH, Rolling>(n1, n2, nab, in.ra, in.rb, sc.R, inv_r, tp, o);
-      }
-      // [events] the pointer springs at this step's state plus the half-kick their force did not give
-      // (correction_booking() to nothing), the twist spring at the last step's angle minus the half-kick it gave
-      double U = o.U_r + o.U_s;
-      if (in.history_update) {
-        const double vab[3] = {s * vr[0], s * vr[1], s * vr[2]};
-        U += 0.5 * dt * (dot3(o.F1, vab) + dot3(o.M1, in.wa) + dot3(o.M2, in.wb));
+        U = o.U_r + o.U_s;
+        if (in.history_update) {
+          const double vab[3] = {s * vr[0], s * vr[1], s * vr[2]};
+          U += 0.5 * dt * (dot3(o.F1, vab) + dot3(o.M1, in.wa) + dot3(o.M2, in.wb)) -
+               pointer_step_defect<CH, Rolling>(n1, n2, in, sc.R, tp, vab, o);
+        }
       }
       if (CH & CH_TWIST) {
         TangentialOut ot;
@@ -306,20 +336,28 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
       pointer_forces<CH, Rolling>(n1, n2, nab, in.ra, in.rb, sc.R, inv_r, tp, o);    // the trial state of this step
       if (in.history_update && had) {
         const double vab[3] = {s * vr[0], s * vr[1], s * vr[2]};
-        bool corrected = false;
-        // each correction books what the step's kicks miss (correction_booking); forces are then re-evaluated
-        // (the checks, inline, read |zeta|^2, |xi|^2 of the forces just evaluated: no displacement is recomputed)
-        if ((CH & CH_SLIDE) && o.zeta2 > tp.zeta_crit * tp.zeta_crit &&
-            correct_sliding_at(n1, n2, nab, in.ra, in.rb, tp, o.zeta2) > 0.0) {
-          out.book[Book::SLIDE] += w * rebook_pointer_forces<CH, Rolling>(n1, n2, nab, in, sc.R, inv_r, tp, vab, o);
-          corrected = true;
+        const bool over_s = (CH & CH_SLIDE) && o.zeta2 > tp.zeta_crit * tp.zeta_crit;
+        const bool over_r = (CH & CH_ROLL) && o.xi2 > tp.xi_crit * tp.xi_crit;    // (unchanged by sliding)
+        if (over_s || over_r) {
+          // each correction books what the step's kicks miss (correction_booking), the first one also the step's
+          // defect (pointer_step_defect); forces are then re-evaluated (the checks read |zeta|^2, |xi|^2 of the
+          // forces just evaluated: no displacement is recomputed)
+          const double eps = pointer_step_defect<CH, Rolling>(n1, n2, in, sc.R, tp, vab, o);
+          bool corrected = false;
+          if (over_s && correct_sliding_at(n1, n2, nab, in.ra, in.rb, tp, o.zeta2) > 0.0) {
+            out.book[Book::SLIDE] +=
+                w * (rebook_pointer_forces<CH, Rolling>(n1, n2, nab, in, sc.R, inv_r, tp, vab, o) - eps);
+            corrected = true;
+          }
+          // xi is unchanged by the sliding correction; the check reads it from the forces just evaluated
+          if ((CH & CH_ROLL) && o.xi2 > tp.xi_crit * tp.xi_crit &&
+              Rolling::correct_at(n1, n2, nab, in.ra, in.rb, tp, o.xi2) > 0.0) {
+            out.book[Book::ROLL] += w * (rebook_pointer_forces<CH, Rolling>(n1, n2, nab, in, sc.R, inv_r, tp, vab, o) -
+                                         (corrected ? 0.0 : eps));
+            corrected = true;
+          }
+          if (corrected) store_pointers(&h[L.ptr], s, in.Ra, in.Rb, n1, n2);
         }
-        if ((CH & CH_ROLL) && o.xi2 > tp.xi_crit * tp.xi_crit &&
-            Rolling::correct_at(n1, n2, nab, in.ra, in.rb, tp, o.xi2) > 0.0) {
-          out.book[Book::ROLL] += w * rebook_pointer_forces<CH, Rolling>(n1, n2, nab, in, sc.R, inv_r, tp, vab, o);
-          corrected = true;
-        }
-        if (corrected) store_pointers(&h[L.ptr], s, in.Ra, in.Rb, n1, n2);
       }
     }
     if (CH & CH_TWIST) {

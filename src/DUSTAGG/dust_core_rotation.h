@@ -80,11 +80,11 @@ DUST_INLINE void quat_normalize(double *q)
    dt for varying w, exact for constant w; the norm is kept to round-off and renormalized).
    For |w| dt/2 < 1/4 (every step of a resolved contact) cos x and sin(x)/x are their Taylor series to x^12, whose
    remainder is below 5e-20: exact to round-off without the library calls; larger angles use cos and sin. */
-DUST_INLINE void quat_rotate_step(double *q, const double *w, double dt)
+// the rotation of one step, q(t+dt) = r q(t): r = (c, sx w) with c = cos(|w| dt/2), sx = sin(|w| dt/2)/|w|
+DUST_FORCE_INLINE void rotation_step_half(const double *w, double dt, double &c, double &sx)
 {
   const double wn = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
   const double half = 0.5 * wn * dt;
-  double c, sx;
   if (half < 0.25) {
     const double x2 = half * half;
     c = 1.0 - x2 * (1.0 / 2 - x2 * (1.0 / 24 - x2 * (1.0 / 720 - x2 * (1.0 / 40320 - x2 * (1.0 / 3628800 -
@@ -96,6 +96,12 @@ DUST_INLINE void quat_rotate_step(double *q, const double *w, double dt)
     c = cos(half);
     sx = sin(half) / wn;
   }
+}
+
+DUST_INLINE void quat_rotate_step(double *q, const double *w, double dt)
+{
+  double c, sx;
+  rotation_step_half(w, dt, c, sx);
   const double r0 = c, r1 = sx * w[0], r2 = sx * w[1], r3 = sx * w[2];
   const double q0 = q[0], q1 = q[1], q2 = q[2], q3 = q[3];
   q[0] = r0 * q0 - r1 * q1 - r2 * q2 - r3 * q3;
@@ -103,6 +109,18 @@ DUST_INLINE void quat_rotate_step(double *q, const double *w, double dt)
   q[2] = r0 * q2 - r1 * q3 + r2 * q0 + r3 * q1;
   q[3] = r0 * q3 + r1 * q2 - r2 * q1 + r3 * q0;
   quat_normalize(q);
+}
+
+// a body-fixed vector one step back: v(t) = r^-1 v(t+dt) for the step rotation r of quat_rotate_step (exact)
+DUST_INLINE void rotate_step_back(const double *v, const double *w, double dt, double *out)
+{
+  double c, sx;
+  rotation_step_half(w, dt, c, sx);
+  const double u[3] = {-sx * w[0], -sx * w[1], -sx * w[2]};
+  double uv[3], uuv[3];
+  cross3(u, v, uv);
+  cross3(u, uv, uuv);
+  for (int k = 0; k < 3; ++k) out[k] = v[k] + 2.0 * (c * uv[k] + uuv[k]);
 }
 
 // lab-frame pointers n_a, n_b from the sign-tagged body-frame pointers h[0..5]; Aa, Ab: the rotation matrices of a

@@ -84,6 +84,24 @@ DUST_INLINE void wall_pointer_forces(const double *x, const double *n1, const do
   if (CH & CH_SLIDE) wall_sliding_forces(x, n1, anchor, nw, r, tp, o);
 }
 
+/* pointer_step_defect of a wall contact: the state of step n is x_n - anchor = (x - anchor) - dt v_r (the anchor
+   co-moves with the wall) and the pointer one rotation step back */
+template <int CH, class Rolling>
+DUST_INLINE double wall_pointer_step_defect(const double *x, const double *n1, const double *anchor,
+                                            const WallContactInput &in, const TangentialParams &tp,
+                                            const TangentialOut &o)
+{
+  const double xp[3] = {x[0] - in.dt * in.vr[0], x[1] - in.dt * in.vr[1], x[2] - in.dt * in.vr[2]};
+  double n1p[3];
+  rotate_step_back(n1, in.w, in.dt, n1p);
+  TangentialOut op;
+  tangential_zero(op);
+  wall_pointer_forces<CH, Rolling>(xp, n1p, anchor, in.nw, in.r, tp, op);
+  double W = 0.0;
+  for (int k = 0; k < 3; ++k) W += (op.F1[k] + o.F1[k]) * in.vr[k] + (op.M1[k] + o.M1[k]) * in.w[k];
+  return (o.U_r + o.U_s) - (op.U_r + op.U_s) + 0.5 * in.dt * W;
+}
+
 template <class Normal, class Damping, int CH, class Rolling = RollingPointer>
 DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactScales &sc, const ContactMaterial &cm,
                                     const TangentialParams &tp, const WallLayout &L, double *h,
@@ -163,8 +181,10 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
         if (CH & CH_SLIDE)
           for (int d = 0; d < 3; ++d) anchor[d] = P[d] + h[L.anchor + d];
         wall_pointer_forces<CH, Rolling>(x, n1, anchor, nw, r, tp, o);
+        // [events] as pair_contact: pointer springs as a correction to nothing (the step's work deficit)
+        if (in.history_update) o.U_s -= wall_pointer_step_defect<CH, Rolling>(x, n1, anchor, in, tp, o);
       }
-      // [events] as pair_contact: pointer springs as a correction to nothing, twist at the last angle
+      // twist at the last angle
       double U = o.U_r + o.U_s;
       if (in.history_update) U += 0.5 * dt * (dot3(o.F1, in.vr) + dot3(o.M1, in.w));
       if (CH & CH_TWIST) {
@@ -261,6 +281,8 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
         // sliding, then rolling, as in pair_contact; each correction books what the kicks miss
         const double zero[3] = {0, 0, 0};
         bool corrected = false;
+        // the trial pointer and anchor: the step's defect is booked with the first correction (pointer_step_defect)
+        const double n1t[3] = {n1[0], n1[1], n1[2]}, at[3] = {anchor[0], anchor[1], anchor[2]};
         for (int pass = 0; pass < 2; ++pass) {
           const bool fired = (pass == 0) ? ((CH & CH_SLIDE) && wall_correct_sliding(x, n1, anchor, nw, r, tp) > 0.0)
                                          : ((CH & CH_ROLL) && Rolling::wall_correct(n1, anchor, nw, r, tp) > 0.0);
@@ -268,7 +290,8 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
           TangentialOut after;
           tangential_zero(after);
           wall_pointer_forces<CH, Rolling>(x, n1, anchor, nw, r, tp, after);
-          out.book[pass == 0 ? Book::SLIDE : Book::ROLL] += correction_booking(o, after, in.vr, in.w, zero, dt);
+          const double eps = corrected ? 0.0 : wall_pointer_step_defect<CH, Rolling>(x, n1t, at, in, tp, o);
+          out.book[pass == 0 ? Book::SLIDE : Book::ROLL] += correction_booking(o, after, in.vr, in.w, zero, dt) - eps;
           o = after;
           corrected = true;
         }
