@@ -185,101 +185,66 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.author = "DUSTAGG developers";
   plugin.handle = handle;
 
-  plugin.style = "pair";
-  plugin.name = "dust/jkr";
-  plugin.info = "DUSTAGG JKR/DMT dust contact pair style";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_dust_jkr_creator;
-  (*register_plugin)(&plugin, lmp);
-
+  // every style: pairs and commands are made from the LAMMPS instance alone (creator.v1: plugin.cpp's pair and
+  // command maps), fixes and computes from their arguments (creator.v2).  Kokkos styles: name/kk and
+  // name/kk/device run in the device space, name/kk/host on the host
+  using F1 = lammpsplugin_factory1 *;
+  using F2 = lammpsplugin_factory2 *;
+  struct Style {
+    const char *style, *name, *info;
+    F1 v1;
+    F2 v2;
+  };
+  const Style styles[] = {
+      {"pair", "dust/jkr", "DUSTAGG JKR/DMT dust contact pair style", (F1) &pair_dust_jkr_creator, nullptr},
 #ifdef DUSTAGG_KOKKOS
-  plugin.info = "DUSTAGG dust/jkr, Kokkos";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_dust_jkr_kk_creator;
-  for (const char *name : {"dust/jkr/kk", "dust/jkr/kk/device"}) {
-    plugin.name = name;
+      {"pair", "dust/jkr/kk", "DUSTAGG dust/jkr, Kokkos", (F1) &pair_dust_jkr_kk_creator, nullptr},
+      {"pair", "dust/jkr/kk/device", "DUSTAGG dust/jkr, Kokkos", (F1) &pair_dust_jkr_kk_creator, nullptr},
+#ifdef DUSTAGG_KK_HOST
+      {"pair", "dust/jkr/kk/host", "DUSTAGG dust/jkr, Kokkos", (F1) &pair_dust_jkr_kk_host_creator, nullptr},
+#endif
+#endif
+      {"fix", "DUST/BOOK", "DUSTAGG internal energy book", nullptr, (F2) &fix_dust_book_creator},
+      {"fix", "NEIGH_HISTORY_DUST", "DUSTAGG internal contact history of pair dust/jkr", nullptr,
+       (F2) &fix_neigh_history_dust_creator},
+      {"fix", "dust/orient", "DUSTAGG per-atom orientation quaternions", nullptr, (F2) &fix_dust_orient_creator},
+      {"fix", "wall/dust", "DUSTAGG walls with the dust contact model", nullptr, (F2) &fix_wall_dust_creator},
+#ifdef DUSTAGG_KOKKOS
+      {"fix", "dust/orient/kk", "DUSTAGG fix, Kokkos", nullptr, (F2) &fix_creator<FixDustOrientKokkos<LMPDeviceType>>},
+      {"fix", "dust/orient/kk/device", "DUSTAGG fix, Kokkos", nullptr,
+       (F2) &fix_creator<FixDustOrientKokkos<LMPDeviceType>>},
+#ifdef DUSTAGG_KK_HOST
+      {"fix", "dust/orient/kk/host", "DUSTAGG fix, Kokkos", nullptr, (F2) &fix_creator<FixDustOrientKokkos<LMPHostType>>},
+#endif
+      {"fix", "wall/dust/kk", "DUSTAGG fix, Kokkos", nullptr, (F2) &fix_creator<FixWallDustKokkos<LMPDeviceType>>},
+      {"fix", "wall/dust/kk/device", "DUSTAGG fix, Kokkos", nullptr, (F2) &fix_creator<FixWallDustKokkos<LMPDeviceType>>},
+#ifdef DUSTAGG_KK_HOST
+      {"fix", "wall/dust/kk/host", "DUSTAGG fix, Kokkos", nullptr, (F2) &fix_creator<FixWallDustKokkos<LMPHostType>>},
+#endif
+      {"fix", "NEIGH_HISTORY_DUST/KK/DEVICE", "DUSTAGG fix, Kokkos", nullptr,
+       (F2) &fix_creator<FixNeighHistoryDustKokkos<LMPDeviceType>>},
+#ifdef DUSTAGG_KK_HOST
+      {"fix", "NEIGH_HISTORY_DUST/KK/HOST", "DUSTAGG fix, Kokkos", nullptr,
+       (F2) &fix_creator<FixNeighHistoryDustKokkos<LMPHostType>>},
+#endif
+#endif
+      {"compute", "dust/energy", "DUSTAGG energy closure", nullptr, (F2) &compute_dust_energy_creator},
+      {"compute", "dust/scales", "DUSTAGG contact scales per type pair (F_c, delta0, delta_c, E_hyst, v_stick, periods, dt)",
+       nullptr, (F2) &compute_dust_scales_creator},
+      {"compute", "dust/aggregate",
+       "DUSTAGG aggregate structure: R_g, filling factor, coordination, fragments, fractal dimension", nullptr,
+       (F2) &compute_dust_aggregate_creator},
+      {"compute", "dust/fragment/atom", "DUSTAGG per-atom fragment ID and coordination number", nullptr,
+       (F2) &compute_dust_fragment_atom_creator},
+      {"command", "dust_aggregate", "DUSTAGG aggregate builder (BPCA, BCCA, BAM1/2, CPE, hex, RBD)",
+       (F1) &dust_aggregate_creator, nullptr},
+  };
+  for (const Style &s : styles) {
+    plugin.style = s.style;
+    plugin.name = s.name;
+    plugin.info = s.info;
+    if (s.v1) plugin.creator.v1 = s.v1;
+    else plugin.creator.v2 = s.v2;
     (*register_plugin)(&plugin, lmp);
   }
-#ifdef DUSTAGG_KK_HOST
-  plugin.name = "dust/jkr/kk/host";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_dust_jkr_kk_host_creator;
-  (*register_plugin)(&plugin, lmp);
-#endif
-#endif
-
-  plugin.style = "fix";
-  plugin.name = "DUST/BOOK";
-  plugin.info = "DUSTAGG internal energy book";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dust_book_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.name = "NEIGH_HISTORY_DUST";
-  plugin.info = "DUSTAGG internal contact history of pair dust/jkr";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_neigh_history_dust_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.name = "dust/orient";
-  plugin.info = "DUSTAGG per-atom orientation quaternions";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_dust_orient_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.name = "wall/dust";
-  plugin.info = "DUSTAGG walls with the dust contact model";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_wall_dust_creator;
-  (*register_plugin)(&plugin, lmp);
-#ifdef DUSTAGG_KOKKOS
-  // Kokkos fixes: name/kk and name/kk/device run in the device space, name/kk/host on the host
-  struct KKFix {
-    const char *name;
-    lammpsplugin_factory2 *creator;
-  };
-  const KKFix kkfixes[] = {
-      {"dust/orient/kk", (lammpsplugin_factory2 *) &fix_creator<FixDustOrientKokkos<LMPDeviceType>>},
-      {"dust/orient/kk/device", (lammpsplugin_factory2 *) &fix_creator<FixDustOrientKokkos<LMPDeviceType>>},
-#ifdef DUSTAGG_KK_HOST
-      {"dust/orient/kk/host", (lammpsplugin_factory2 *) &fix_creator<FixDustOrientKokkos<LMPHostType>>},
-#endif
-      {"wall/dust/kk", (lammpsplugin_factory2 *) &fix_creator<FixWallDustKokkos<LMPDeviceType>>},
-      {"wall/dust/kk/device", (lammpsplugin_factory2 *) &fix_creator<FixWallDustKokkos<LMPDeviceType>>},
-#ifdef DUSTAGG_KK_HOST
-      {"wall/dust/kk/host", (lammpsplugin_factory2 *) &fix_creator<FixWallDustKokkos<LMPHostType>>},
-#endif
-      {"NEIGH_HISTORY_DUST/KK/DEVICE", (lammpsplugin_factory2 *) &fix_creator<FixNeighHistoryDustKokkos<LMPDeviceType>>},
-#ifdef DUSTAGG_KK_HOST
-      {"NEIGH_HISTORY_DUST/KK/HOST", (lammpsplugin_factory2 *) &fix_creator<FixNeighHistoryDustKokkos<LMPHostType>>},
-#endif
-  };
-  for (const auto &f : kkfixes) {
-    plugin.name = f.name;
-    plugin.info = "DUSTAGG fix, Kokkos";
-    plugin.creator.v2 = f.creator;
-    (*register_plugin)(&plugin, lmp);
-  }
-#endif
-
-  plugin.style = "compute";
-  plugin.name = "dust/energy";
-  plugin.info = "DUSTAGG energy closure";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dust_energy_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.name = "dust/scales";
-  plugin.info = "DUSTAGG contact scales per type pair (F_c, delta0, delta_c, E_hyst, v_stick, periods, dt)";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dust_scales_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.name = "dust/aggregate";
-  plugin.info = "DUSTAGG aggregate structure: R_g, filling factor, coordination, fragments, fractal dimension";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dust_aggregate_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.name = "dust/fragment/atom";
-  plugin.info = "DUSTAGG per-atom fragment ID and coordination number";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_dust_fragment_atom_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  // commands are made like pairs, from the LAMMPS instance alone (creator.v1: plugin.cpp's command_map)
-  plugin.style = "command";
-  plugin.name = "dust_aggregate";
-  plugin.info = "DUSTAGG aggregate builder (BPCA, BCCA, BAM1/2, CPE, hex, RBD)";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &dust_aggregate_creator;
-  (*register_plugin)(&plugin, lmp);
 }
