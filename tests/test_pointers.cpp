@@ -386,3 +386,93 @@ TEST(PointerTest, StiffnessConventions)
   EXPECT_NEAR(a.zeta_crit / 4.45e-10, 1.0, 5e-3);
   EXPECT_NEAR(a.phi_crit, 1.0 / (16.0 * JkrConst::pi), 1e-16);
 }
+
+// rotate_step_back undoes one quat_rotate_step exactly: a body-fixed vector at t (from q(t)) is recovered from the
+// vector at t + dt (from q(t + dt)), on both sides of the series branch (1e-15)
+TEST(PointerTest, RotateStepBackInvertsTheRotationStep)
+{
+  for (const double half : {1e-9, 0.01, 0.2, 0.2499999, 0.2500001, 0.9, 2.5}) {
+    const double dt = 2e-10;
+    const V3 axis = uni3().normalized(), vb = uni3().normalized();
+    const Eigen::Quaterniond e0 = random_quat();
+    double q[4] = {e0.w(), e0.x(), e0.y(), e0.z()}, w[3], A0[9], A1[9], b[3], v0[3], v1[3], back[3];
+    put(axis * (2.0 * half / dt), w);
+    put(vb, b);
+    quat_to_rotation(q, A0);
+    rotation_body_to_space(A0, b, v0);
+    quat_rotate_step(q, w, dt);
+    quat_to_rotation(q, A1);
+    rotation_body_to_space(A1, b, v1);
+    rotate_step_back(v1, w, dt, back);
+    EXPECT_GT((ev(v1) - ev(v0)).norm(), 1e-10 * half) << "the step must turn the vector";
+    EXPECT_LT((ev(back) - ev(v0)).norm(), 1e-15) << "half angle " << half;
+  }
+}
+
+// pointer_step_defect is the trapezoid defect of the pointer springs over one step: it equals
+// U_{n+1} - U_n + (dt/2)(Q_n + Q_{n+1}).(v_ab, w_a, w_b) with state n evaluated independently (positions and
+// orientations of step n), and it is third order in dt (halving dt divides it by ~8)
+TEST(PointerTest, StepDefectIsTheTrapezoidDefectAndThirdOrder)
+{
+  const double r1 = 20e-9, r2 = 30e-9;
+  const TangentialParams tp = params(r1, r2, 2.0);
+  const double R = reduced_radius(r1, r2);
+  const V3 nc = V3(0.3, -0.5, 0.8).normalized();
+  V3 n1, n2;
+  make_pointers(nc, 0.08, n1, n2);
+  const Eigen::Quaterniond qa = random_quat(), qb = random_quat();
+  // body-frame pointers from the space-frame ones at step n
+  const V3 b1 = qa.conjugate() * n1, b2 = qb.conjugate() * n2;
+  const V3 xa0 = (r1 + r2 - 1e-10) * nc, xb0(0, 0, 0);
+  const V3 va(2.0, -1.0, 0.5), vb(-1.5, 0.7, 0.2), wa = 3e7 * uni3(), wb = 3e7 * uni3();
+  auto defect = [&](double dt, double &independent) {
+    // state n
+    TangentialOut on;
+    tangential_zero(on);
+    double a[3], b[3], c[3];
+    put(n1, a);
+    put(n2, b);
+    put(nc, c);
+    pointer_forces<CH_ROLL | CH_SLIDE>(a, b, c, r1, r2, R, 1.0 / (xa0 - xb0).norm(), tp, on);
+    // state n+1: positions advanced by dt v, orientations by one rotation step
+    const V3 xa1 = xa0 + dt * va, xb1 = xb0 + dt * vb, d1 = xa1 - xb1;
+    double qa1[4] = {qa.w(), qa.x(), qa.y(), qa.z()}, qb1[4] = {qb.w(), qb.x(), qb.y(), qb.z()}, w1[3], w2[3];
+    put(wa, w1);
+    put(wb, w2);
+    quat_rotate_step(qa1, w1, dt);
+    quat_rotate_step(qb1, w2, dt);
+    double Ra[9], Rb[9], bb1[3], bb2[3], m1[3], m2[3], nab[3];
+    quat_to_rotation(qa1, Ra);
+    quat_to_rotation(qb1, Rb);
+    put(b1, bb1);
+    put(b2, bb2);
+    rotation_body_to_space(Ra, bb1, m1);
+    rotation_body_to_space(Rb, bb2, m2);
+    put(d1.normalized(), nab);
+    TangentialOut o1;
+    tangential_zero(o1);
+    pointer_forces<CH_ROLL | CH_SLIDE>(m1, m2, nab, r1, r2, R, 1.0 / d1.norm(), tp, o1);
+    PairContactInput in;
+    put(d1, in.dx);
+    put(va - vb, in.vij);
+    in.wa = w1;
+    in.wb = w2;
+    in.ra = r1;
+    in.rb = r2;
+    in.s = 1.0;
+    in.dt = dt;
+    double vab[3];
+    put(va - vb, vab);
+    const V3 Wn = ev(on.F1), W1 = ev(o1.F1);
+    independent = (o1.U_r + o1.U_s) - (on.U_r + on.U_s) +
+                  0.5 * dt * ((Wn + W1).dot(va - vb) + (ev(on.M1) + ev(o1.M1)).dot(wa) + (ev(on.M2) + ev(o1.M2)).dot(wb));
+    return pointer_step_defect<CH_ROLL | CH_SLIDE>(m1, m2, in, R, tp, vab, o1);
+  };
+  double i1 = 0.0, i2 = 0.0;
+  const double e1 = defect(4e-11, i1), e2 = defect(2e-11, i2);
+  printf("[ defect ] dt 4e-11: %.4e (independent %.4e), dt 2e-11: %.4e, ratio %.2f\n", e1, i1, e2, e1 / e2);
+  EXPECT_NEAR(e1, i1, 1e-9 * std::fabs(i1) + 1e-30);
+  EXPECT_NEAR(e2, i2, 1e-9 * std::fabs(i2) + 1e-30);
+  EXPECT_GT(std::fabs(e1), 0.0);
+  EXPECT_NEAR(e1 / e2, 8.0, 1.0);
+}
