@@ -214,10 +214,13 @@ std::vector<std::string> wall_scene_periodic()
   std::vector<std::string> l = wall_scene();
   for (auto &c : l) {
     if (c == "boundary f f f") c = "boundary f p p";
-    // the top of the box just above the cluster's highest atoms (y = 1.1 a): they cross it within the run
+    // the top of the box just above the cluster's highest atoms (y = 1.1 a): at 2 m/s they cross it within the
+    // run (1 nm; 0.04 a, 8 nm, was not reached), and re-neighboring on every step wraps them when they do (with
+    // 'check yes' the 20 nm skin is not used up, so no image flag would change)
     if (c.rfind("region box", 0) == 0)
-      c = "region box block " + num(-6 * a) + " " + num(6 * a) + " " + num(-6 * a) + " " + num(1.1 * a + 0.04 * a) +
+      c = "region box block " + num(-6 * a) + " " + num(6 * a) + " " + num(-6 * a) + " " + num(1.1 * a + 0.005 * a) +
           " " + num(-6 * a) + " " + num(6 * a) + " units box";
+    if (c == "neigh_modify delay 0 every 1 check yes") c = "neigh_modify delay 0 every 1 check no";
   }
   for (const char *c : {"compute dusttest_im all property/atom iy", "variable dusttest_ay atom abs(c_dusttest_im)",
                         "compute dusttest_imr all reduce max v_dusttest_ay"})
