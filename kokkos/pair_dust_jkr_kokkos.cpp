@@ -212,12 +212,13 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::compute(int efla
     atomKK->sync(Host, RADIUS_MASK | TYPE_MASK | TAG_MASK);
     check_radii_vs_cutoff();
   }
+  if (update->setupflag) device_check_overlaps(true);    // the placement, before the first forces
   dispatch_laws(normal_law, damping_law, rolling_law, events_mode, [&](auto n, auto d, auto r) {
     this->template launch_channels<decltype(n), decltype(d), decltype(r)>();
   });
   // the finite state on the nancheck steps: a device count on all ranks, the host's report (check_finite, which
-  // names the atoms) only where it is not zero.  (The overlap checks of the CPU style read the host neighbor list:
-  // not run by the kk style.)
+  // names the atoms) only where it is not zero; then the overlaps (as the CPU style; its setup warning of overlaps
+  // beyond 10 delta0 is the CPU style's only)
   if (nancheck == NANCHECK_EVERY || (nancheck == NANCHECK_ENERGY && eflag_either)) {
     int mine = device_nonfinite_count();
     int all = 0;
@@ -226,6 +227,7 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::compute(int efla
       atomKK->sync(Host, X_MASK | V_MASK | OMEGA_MASK | F_MASK | TORQUE_MASK | TAG_MASK);
       check_finite();
     }
+    if (!update->setupflag) device_check_overlaps(false);
   }
   // compute pair reads pvector on the steps that tally energies
   if (evflag && pvector_read) {
@@ -249,6 +251,51 @@ template <class DeviceType> int PairDustJKRKokkos<DeviceType>::device_radii_over
       },
       n);
   return n;
+}
+
+template <class DeviceType> void PairDustJKRKokkos<DeviceType>::device_check_overlaps(bool setup)
+{
+  atomKK->sync(execution_space, X_MASK | RADIUS_MASK);
+  auto x = atomKK->k_x.template view<DeviceType>();
+  auto rad = atomKK->k_radius.template view<DeviceType>();
+  auto *k_list = static_cast<NeighListKokkos<DeviceType> *>(list);
+  auto d_neighbors = k_list->d_neighbors;
+  auto d_ilist = k_list->d_ilist;
+  auto d_numneigh = k_list->d_numneigh;
+  const long long nall = atom->nlocal + atom->nghost;
+  // the largest delta/r_small of this rank's neighbor pairs and the pair (i nall + j) that has it
+  using Reducer = Kokkos::MaxLoc<double, long long, typename DeviceType::memory_space>;
+  typename Reducer::value_type worst;
+  Kokkos::parallel_reduce(
+      "dust/jkr/kk:overlaps", Kokkos::RangePolicy<typename DeviceType::execution_space>(0, list->inum),
+      KOKKOS_LAMBDA(const int ii, typename Reducer::value_type &w) {
+        const int i = d_ilist(ii);
+        for (int jj = 0; jj < d_numneigh(i); ++jj) {
+          const int j = d_neighbors(i, jj) & NEIGHMASK;
+          const double dx = x(i, 0) - x(j, 0), dy = x(i, 1) - x(j, 1), dz = x(i, 2) - x(j, 2);
+          const double rsq = dx * dx + dy * dy + dz * dz, radsum = rad(i) + rad(j);
+          if (rsq >= radsum * radsum) continue;
+          const double ratio = (radsum - sqrt(rsq)) / (rad(i) < rad(j) ? rad(i) : rad(j));
+          if (ratio > w.val) {
+            w.val = ratio;
+            w.loc = i * nall + j;
+          }
+        }
+      },
+      Reducer(worst));
+  // the pair's tags and distance from the host only where it fails (its distance is read only then)
+  tagint tw[2] = {0, 0};
+  double worst_d = 1.0;
+  if (worst.val >= 1.0) {
+    atomKK->sync(Host, X_MASK | TAG_MASK);
+    const int i = (int) (worst.loc / nall), j = (int) (worst.loc % nall);
+    double **xh = atom->x;
+    const double dx = xh[i][0] - xh[j][0], dy = xh[i][1] - xh[j][1], dz = xh[i][2] - xh[j][2];
+    worst_d = sqrt(dx * dx + dy * dy + dz * dz);
+    tw[0] = atom->tag[i];
+    tw[1] = atom->tag[j];
+  }
+  overlap_error(setup, worst.val, worst_d, tw);
 }
 
 template <class DeviceType> int PairDustJKRKokkos<DeviceType>::device_nonfinite_count()

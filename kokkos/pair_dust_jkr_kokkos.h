@@ -78,6 +78,9 @@ template <class DeviceType> class PairDustJKRKokkos : public PairDustJKR, public
   // larger than the radius their type's cutoff assumed, and a non-finite x, v, omega, quaternion, f or torque
   int device_radii_over_cutoff();
   int device_nonfinite_count();
+  // and the overlaps of the neighbor pairs (delta >= the smaller radius, or coincident centres: the CPU style's
+  // error through overlap_error), at the setup of a run and on the steps of the non-finite check
+  void device_check_overlaps(bool setup);
 
  protected:
   bool contact_flag(int i, int j, double **hist_out) override;

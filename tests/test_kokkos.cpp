@@ -271,6 +271,29 @@ KOKKOS_TEST(ChecksAsDeviceReductions)
     const std::string msg = error_of(L, "run 10 post no");
     EXPECT_TRUE(has(msg, "atom 2 of type 2 has radius 0.5, larger than the 0 that the neighbor cutoff")) << msg;
   }
+  // the overlap check, a device reduction with the CPU style's error (test_checks_lammps, test_jkr_errors): at the
+  // setup of a run, during one (3000 m/s head-on, nancheck every), and two atoms at one position
+  {
+    Lmp L(MPI_COMM_WORLD, false, KK);
+    L.cmds(two_monomer_setup(ice.r, ice.rho, -1.2 * ice.r, 0.0, 1e-11, "dust/jkr", "ice_wada2007", "off"));
+    const std::string msg = error_of(L, "run 0 post no");
+    EXPECT_TRUE(has(msg, "atoms 1 and 2 overlap by 1.2 times the smaller radius")) << msg;
+    EXPECT_TRUE(has(msg, "at the setup of the run")) << msg;
+  }
+  {
+    Lmp L(MPI_COMM_WORLD, false, KK);
+    L.cmds(two_monomer_setup(ice.r, ice.rho, 2e-10, 3000.0, 1e-12, "dust/jkr nancheck every", "ice_wada2007", "off"));
+    const std::string msg = error_of(L, "run 100 post no");
+    EXPECT_TRUE(has(msg, "atoms 1 and 2 overlap by 1.023 times the smaller radius at step 35")) << msg;
+  }
+  {
+    Lmp L(MPI_COMM_WORLD, false, KK);
+    auto l = two_monomer_setup(ice.r, ice.rho, 2e-9, 0.0, 1e-11, "dust/jkr", "ice_wada2007", "off");
+    l.insert(l.begin() + 9, "create_atoms 1 single " + num(-ice.r - 1e-9) + " 0.0 0.0 units box");
+    L.cmds(l);
+    const std::string msg = error_of(L, "run 0 post no");
+    EXPECT_TRUE(has(msg, "are at the same position (created twice?)")) << msg;
+  }
 #endif
 }
 

@@ -425,7 +425,7 @@ TEST(PointerTest, StepDefectIsTheTrapezoidDefectAndThirdOrder)
   const V3 b1 = qa.conjugate() * n1, b2 = qb.conjugate() * n2;
   const V3 xa0 = (r1 + r2 - 1e-10) * nc, xb0(0, 0, 0);
   const V3 va(2.0, -1.0, 0.5), vb(-1.5, 0.7, 0.2), wa = 3e7 * uni3(), wb = 3e7 * uni3();
-  auto defect = [&](double dt, double &independent) {
+  auto defect = [&](double dt, double &independent, double &scale) {
     // state n
     TangentialOut on;
     tangential_zero(on);
@@ -466,13 +466,17 @@ TEST(PointerTest, StepDefectIsTheTrapezoidDefectAndThirdOrder)
     const V3 Wn = ev(on.F1), W1 = ev(o1.F1);
     independent = (o1.U_r + o1.U_s) - (on.U_r + on.U_s) +
                   0.5 * dt * ((Wn + W1).dot(va - vb) + (ev(on.M1) + ev(o1.M1)).dot(wa) + (ev(on.M2) + ev(o1.M2)).dot(wb));
+    // the size of the terms the defect is the difference of (round-off: 1e-16 of it)
+    scale = (o1.U_r + o1.U_s) + (on.U_r + on.U_s);
     return pointer_step_defect<CH_ROLL | CH_SLIDE>(m1, m2, in, R, tp, vab, o1);
   };
-  double i1 = 0.0, i2 = 0.0;
-  const double e1 = defect(4e-11, i1), e2 = defect(2e-11, i2);
-  printf("[ defect ] dt 4e-11: %.4e (independent %.4e), dt 2e-11: %.4e, ratio %.2f\n", e1, i1, e2, e1 / e2);
-  EXPECT_NEAR(e1, i1, 1e-9 * std::fabs(i1) + 1e-30);
-  EXPECT_NEAR(e2, i2, 1e-9 * std::fabs(i2) + 1e-30);
+  double i1 = 0.0, i2 = 0.0, s1 = 0.0, s2 = 0.0;
+  const double e1 = defect(4e-11, i1, s1), e2 = defect(2e-11, i2, s2);
+  printf("[ defect ] dt 4e-11: %.4e (independent %.4e, terms %.1e), dt 2e-11: %.4e, ratio %.2f\n", e1, i1, s1, e2,
+         e1 / e2);
+  EXPECT_NEAR(e1, i1, 1e-13 * s1);
+  EXPECT_NEAR(e2, i2, 1e-13 * s2);
+  EXPECT_GT(std::fabs(i2), 1e-12 * s2);    // the defect is far above the round-off of its terms
   EXPECT_GT(std::fabs(e1), 0.0);
   EXPECT_NEAR(e1 / e2, 8.0, 1.0);
 }

@@ -176,6 +176,7 @@ class PairDustJKR : public Pair {
                                   double cj);
   void check_finite();
   void check_overlaps(bool setup);
+  void overlap_error(bool setup, double worst, double worst_d, tagint *tw);    // (collective)
   void check_radii_vs_cutoff();
   void unresolved_break(const DustAgg::PairContactInput &in, const DustAgg::ContactScales &sc, double booked,
                         tagint ta, tagint tb);

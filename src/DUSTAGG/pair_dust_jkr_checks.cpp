@@ -244,17 +244,7 @@ void PairDustJKR::check_overlaps(bool setup)
       }
     }
   }
-  worst_over_ranks(world, comm->me, worst, tw, 2, &worst_d, 1);
-  if (worst_d == 0.0 && worst > 0.0)
-    error->all(FLERR, "Pair dust/jkr: atoms {} and {} are at the same position (created twice?)", tw[0], tw[1]);
-  if (worst >= 1.0)
-    error->all(FLERR,
-               "Pair dust/jkr: atoms {} and {} overlap by {:.4g} times the smaller radius {} (centres {:.4g} "
-               "apart): the contact model needs overlaps far below the radius; {}",
-               tw[0], tw[1], worst, setup ? std::string("at the setup of the run") : fmt::format("at step {}", update->ntimestep),
-               worst_d,
-               setup ? "check the initial placement (atoms created on top of each other?)"
-                     : "the impact is too fast for the model, or the time step too large");
+  overlap_error(setup, worst, worst_d, tw);
   if (!setup) return;
   double nall = 0.0;
   MPI_Allreduce(&nwarn, &nall, 1, MPI_DOUBLE, MPI_SUM, world);
@@ -267,6 +257,26 @@ void PairDustJKR::check_overlaps(bool setup)
                      "placement",
                      (bigint) nall, OVERLAP_WARN, tw2[0], tw2[1], worst_w);
   }
+}
+
+/* ----------------------------------------------------------------------
+   the error of the overlap check (collective): this rank's largest delta/r_small of a neighbor pair 'worst', the
+   centres' distance of that pair and its tags (pair dust/jkr's loop, or the device reduction of pair dust/jkr/kk)
+------------------------------------------------------------------------- */
+
+void PairDustJKR::overlap_error(bool setup, double worst, double worst_d, tagint *tw)
+{
+  worst_over_ranks(world, comm->me, worst, tw, 2, &worst_d, 1);
+  if (worst_d == 0.0 && worst > 0.0)
+    error->all(FLERR, "Pair dust/jkr: atoms {} and {} are at the same position (created twice?)", tw[0], tw[1]);
+  if (worst >= 1.0)
+    error->all(FLERR,
+               "Pair dust/jkr: atoms {} and {} overlap by {:.4g} times the smaller radius {} (centres {:.4g} "
+               "apart): the contact model needs overlaps far below the radius; {}",
+               tw[0], tw[1], worst, setup ? std::string("at the setup of the run") : fmt::format("at step {}", update->ntimestep),
+               worst_d,
+               setup ? "check the initial placement (atoms created on top of each other?)"
+                     : "the impact is too fast for the model, or the time step too large");
 }
 
 /* ----------------------------------------------------------------------
