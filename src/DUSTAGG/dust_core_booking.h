@@ -33,6 +33,20 @@ DUST_INLINE double correction_booking(const TangentialOut &before, const Tangent
   return (before.U_r + before.U_s) - (after.U_r + after.U_s) - 0.5 * dt * W;
 }
 
+/* The trapezoid defect of the pointer springs over one step from state n (prev) to the trial state of this step:
+   eps = U_trial - U_n + (dt/2)(Q_n + Q_trial).(v_ab, w_a, w_b), Q = (F1, M1, M2).  A step that corrects the
+   pointers books correction_booking() minus eps, i.e. its whole work deficit U_n - U_c - (dt/2)(Q_n + Q_c).(v, w)
+   (pointer_step_defect, wall_pointer_step_defect rebuild state n). */
+DUST_INLINE double step_defect(const TangentialOut &prev, const TangentialOut &trial, const double *v_ab,
+                               const double *w_a, const double *w_b, double dt)
+{
+  double W = 0.0;
+  for (int k = 0; k < 3; ++k)
+    W += (prev.F1[k] + trial.F1[k]) * v_ab[k] + (prev.M1[k] + trial.M1[k]) * w_a[k] +
+        (prev.M2[k] + trial.M2[k]) * w_b[k];
+  return (trial.U_r + trial.U_s) - (prev.U_r + prev.U_s) + 0.5 * dt * W;
+}
+
 /* ----------------------------------------------------------------------
    Energy book of events (docs/design.md).  In velocity Verlet a contact force F acts as two half-kicks
    J = (dt/2) F along n (one at the end of its step, one at the start of the next).  The work of the part J_part

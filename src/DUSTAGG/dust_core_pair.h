@@ -110,10 +110,7 @@ DUST_INLINE double pointer_step_defect(const double *n1, const double *n2, const
   TangentialOut op;
   tangential_zero(op);
   pointer_forces<CH, Rolling>(n1p, n2p, nabp, in.ra, in.rb, R, inv_rp, tp, op);
-  double W = 0.0;
-  for (int k = 0; k < 3; ++k)
-    W += (op.F1[k] + o.F1[k]) * vab[k] + (op.M1[k] + o.M1[k]) * in.wa[k] + (op.M2[k] + o.M2[k]) * in.wb[k];
-  return (o.U_r + o.U_s) - (op.U_r + op.U_s) + 0.5 * dt * W;
+  return step_defect(op, o, vab, in.wa, in.wb, dt);
 }
 
 template <class Normal, class Damping, int CH, class Rolling = RollingPointer>

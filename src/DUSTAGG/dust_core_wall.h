@@ -97,9 +97,8 @@ DUST_INLINE double wall_pointer_step_defect(const double *x, const double *n1, c
   TangentialOut op;
   tangential_zero(op);
   wall_pointer_forces<CH, Rolling>(xp, n1p, anchor, in.nw, in.r, tp, op);
-  double W = 0.0;
-  for (int k = 0; k < 3; ++k) W += (op.F1[k] + o.F1[k]) * in.vr[k] + (op.M1[k] + o.M1[k]) * in.w[k];
-  return (o.U_r + o.U_s) - (op.U_r + op.U_s) + 0.5 * in.dt * W;
+  const double zero[3] = {0, 0, 0};    // the wall does not rotate
+  return step_defect(op, o, in.vr, in.w, zero, in.dt);
 }
 
 template <class Normal, class Damping, int CH, class Rolling = RollingPointer>
@@ -174,6 +173,7 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
     if (CH) {
       TangentialOut o;
       tangential_zero(o);
+      double eps = 0.0;
       if (POINTERS) {
         double n1[3];
         body_to_space(in.q, &h[L.ptr], n1);
@@ -182,10 +182,10 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
           for (int d = 0; d < 3; ++d) anchor[d] = P[d] + h[L.anchor + d];
         wall_pointer_forces<CH, Rolling>(x, n1, anchor, nw, r, tp, o);
         // [events] as pair_contact: pointer springs as a correction to nothing (the step's work deficit)
-        if (in.history_update) o.U_s -= wall_pointer_step_defect<CH, Rolling>(x, n1, anchor, in, tp, o);
+        if (in.history_update) eps = wall_pointer_step_defect<CH, Rolling>(x, n1, anchor, in, tp, o);
       }
       // twist at the last angle
-      double U = o.U_r + o.U_s;
+      double U = o.U_r + o.U_s - eps;
       if (in.history_update) U += 0.5 * dt * (dot3(o.F1, in.vr) + dot3(o.M1, in.w));
       if (CH & CH_TWIST) {
         TangentialOut ot;
