@@ -49,7 +49,6 @@ struct PairFunctor {
   Kokkos::View<ScaleEntry *, DeviceType> scales;
   typename AT::t_float_2d quat;
   int ntp1, nlocal;
-  ContactLayout layout;
   double dt;
   bool history_update;
   int twist_conv;
@@ -73,12 +72,14 @@ struct PairFunctor {
     const int itype = type[i];
     const double ri = radius[i];
     const int jnum = d_numneigh[i];
-    const int nh = layout.size;
+    // the history layout as a constant of the law and channels: the row lives in registers, not local memory
+    constexpr ContactLayout layout = contact_layout(Registry::LawHistory<Damping>::value, CH);
+    constexpr int nh = layout.size;
     PairContactInput in;
     in.dt = dt;
     in.history_update = history_update;
     in.need_energy = EVFLAG;    // U_N only where energy or virial is tallied (as the CPU pair)
-    double Ra[9], Rb[9], wa[3], wb[3], h[12];
+    double Ra[9], Rb[9], wa[3], wb[3], h[nh];
     PairContactResult res;
     double fi[3] = {0, 0, 0}, ti[3] = {0, 0, 0};
 
@@ -225,12 +226,14 @@ void PairDustJKRKokkos<DeviceType>::launch()
     fu.quat = d_quat;
     fu.ntp1 = atom->ntypes + 1;
     fu.nlocal = atom->nlocal;
-    fu.layout = ContactLayout{off_damp, off_ptr, off_twist, size_history};
     fu.dt = dt;
     fu.history_update = (update->setupflag == 0);
     fu.twist_conv = twist_stiffness;
     fu.twist_inelastic = (twisting_mode == CHANNEL_INELASTIC);
   };
+  constexpr ContactLayout layout = contact_layout(Registry::LawHistory<Damping>::value, CH);
+  if (layout.size != size_history || layout.ptr != off_ptr)
+    error->all(FLERR, "Pair dust/jkr/kk: the kernel's history layout differs from the history fix's (a DUSTAGG bug)");
   const Kokkos::RangePolicy<DeviceType> policy(0, list->inum);
   // the functor of this run's half-list flavour (GPUs have HALFTHREAD lists only), filled and handed to go
   auto with_functor = [&](auto ev, auto go) {

@@ -35,6 +35,18 @@ struct ContactLayout {    // offsets of the history blocks
   int damp, ptr, twist, size;
 };
 
+/* The layout of a damping law's block (its doubles, dust_core_registry.h) and the channel bits: [flag | event force
+   | damping | pointers n_a^b, n_b^b (6, rolling or sliding) | twist angle (1)]; a disabled channel has no block.
+   pair dust/jkr sizes its history fix with it at run time; the kernels take it as a compile-time constant of their
+   law and channel template, so that a device kernel keeps the row in registers. */
+DUST_INLINE constexpr ContactLayout contact_layout(int damping_doubles, int channels)
+{
+  return ContactLayout{EVENT_SLOT + 1, EVENT_SLOT + 1 + damping_doubles,
+                       EVENT_SLOT + 1 + damping_doubles + ((channels & (CH_ROLL | CH_SLIDE)) ? 6 : 0),
+                       EVENT_SLOT + 1 + damping_doubles + ((channels & (CH_ROLL | CH_SLIDE)) ? 6 : 0) +
+                           ((channels & CH_TWIST) ? 1 : 0)};
+}
+
 struct PairContactInput {
   double dx[3];              // x_i - x_j
   double vij[3];             // v_i - v_j (half-step velocities inside a step, full-step at setup)

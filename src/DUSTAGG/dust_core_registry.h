@@ -71,6 +71,17 @@ DUSTAGG_ROLLING_LAWS(DUSTAGG_CHECK_ROLLING)
 #undef DUSTAGG_CHECK_DAMPING
 #undef DUSTAGG_CHECK_ROLLING
 
+// a law's history doubles as a compile-time constant of its struct (the kernels' layout, contact_layout)
+template <class Law> struct LawHistory;
+#define DUSTAGG_LAW_HISTORY(S, NAME, HIST) \
+  template <> struct LawHistory<S> { \
+    static constexpr int value = HIST; \
+  };
+DUSTAGG_NORMAL_LAWS(DUSTAGG_LAW_HISTORY)
+DUSTAGG_DAMPING_LAWS(DUSTAGG_LAW_HISTORY)
+DUSTAGG_ROLLING_LAWS(DUSTAGG_LAW_HISTORY)
+#undef DUSTAGG_LAW_HISTORY
+
 // index of a keyword value in a law list, -1 if it is not registered
 template <int N> inline int find_law(const LawEntry (&laws)[N], const std::string &name)
 {

@@ -237,22 +237,19 @@ void PairDustJKR::settings(int narg, char **arg)
   layout_history();
 }
 
-/* History layout: [flag | event force (1) | damping (4) | pointers n_a^b, n_b^b (6) | twist angle (1)]; a disabled
-   channel has no block, so its history is neither loaded nor stored. */
+/* History layout: contact_layout() of the damping law and channels (dust_core_pair.h); a disabled channel has no
+   block, so its history is neither loaded nor stored. */
 void PairDustJKR::layout_history()
 {
   // the plain half list carries no touch bit, so fix NEIGH_HISTORY must look up every neighbor's row (both laws)
   beyond_contact = 1;
   channels = (rolling_mode ? CH_ROLL : 0) | (sliding_mode ? CH_SLIDE : 0) | (twisting_mode ? CH_TWIST : 0);
-  int n = 1;
-  n += Registry::normal_laws[normal_law].history;    // the event force (EVENT_SLOT; the registry checks it)
-  off_damp = n;
-  n += Registry::damping_laws[damping_law].history;
-  off_ptr = n;
-  if (channels & (CH_ROLL | CH_SLIDE)) n += 6;
-  off_twist = n;
-  if (channels & CH_TWIST) n += 1;
-  size_history = n;
+  static_assert(EVENT_SLOT + 1 == 1 + Registry::normal_laws[0].history, "the normal-law block is the event force");
+  const ContactLayout L = contact_layout(Registry::damping_laws[damping_law].history, channels);
+  off_damp = L.damp;
+  off_ptr = L.ptr;
+  off_twist = L.twist;
+  size_history = L.size;
 }
 
 /* ----------------------------------------------------------------------
@@ -530,8 +527,11 @@ template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NE
   const int nlocal = atom->nlocal;
   const int ntp1 = atom->ntypes + 1;
   const bool history_update = (update->setupflag == 0);
-  const int nh = size_history;
-  const ContactLayout layout{off_damp, off_ptr, off_twist, size_history};
+  // the layout as a constant of the law and channels (layout_history's, from the law's index)
+  constexpr ContactLayout layout = contact_layout(Registry::LawHistory<Damping>::value, CH);
+  if (layout.size != size_history || layout.ptr != off_ptr)
+    error->all(FLERR, "Pair dust/jkr: the kernel's history layout differs from the history fix's (a DUSTAGG bug)");
+  constexpr int nh = layout.size;
   constexpr bool POINTERS = (CH & (CH_ROLL | CH_SLIDE)) != 0;
   if (POINTERS) update_rotations();
   const double *rot = rotation;
