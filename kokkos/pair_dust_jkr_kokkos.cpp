@@ -275,7 +275,7 @@ template <class DeviceType> void PairDustJKRKokkos<DeviceType>::device_check_ove
           const double dx = x(i, 0) - x(j, 0), dy = x(i, 1) - x(j, 1), dz = x(i, 2) - x(j, 2);
           const double rsq = dx * dx + dy * dy + dz * dz, radsum = rad(i) + rad(j);
           if (rsq >= radsum * radsum) continue;
-          const double ratio = DustAgg::overlap_over_smaller(rsq, rad(i), rad(j));
+          const double ratio = DustAgg::overlap_over_smaller(sqrt(rsq), rad(i), rad(j));
           if (ratio > w.val) {
             w.val = ratio;
             w.loc = i * nall + j;

@@ -231,9 +231,7 @@ void PairDustJKRKokkos<DeviceType>::launch()
     fu.twist_conv = twist_stiffness;
     fu.twist_inelastic = (twisting_mode == CHANNEL_INELASTIC);
   };
-  constexpr ContactLayout layout = contact_layout(Registry::LawHistory<Damping>::value, CH);
-  if (layout.size != size_history || layout.ptr != off_ptr)
-    error->all(FLERR, "Pair dust/jkr/kk: the kernel's history layout differs from the history fix's (a DUSTAGG bug)");
+  check_kernel_layout(contact_layout(Registry::LawHistory<Damping>::value, CH));
   const Kokkos::RangePolicy<DeviceType> policy(0, list->inum);
   // the functor of this run's half-list flavour (GPUs have HALFTHREAD lists only), filled and handed to go
   auto with_functor = [&](auto ev, auto go) {

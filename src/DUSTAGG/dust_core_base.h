@@ -65,11 +65,11 @@ DUST_FORCE_INLINE void project3(const double *v, const double *nc, double *out)
 // type's neighbor cutoff was computed for (a relative round-off margin of 1e-12)
 DUST_INLINE bool radius_beyond_cutoff(double r, double r_cut) { return r > r_cut * (1.0 + 1.0e-12); }
 
-// the overlap check (pair dust/jkr and its kk variant): the overlap of a pair with |x_i - x_j|^2 = rsq in units of
-// the smaller radius, delta/min(r_i, r_j) (>= 1 stops the run; the caller skips pairs with rsq >= (r_i + r_j)^2)
-DUST_INLINE double overlap_over_smaller(double rsq, double ri, double rj)
+// the overlap check (pair dust/jkr and its kk variant): the overlap of a pair with centres d apart in units of
+// the smaller radius, delta/min(r_i, r_j) (>= 1 stops the run; the caller skips pairs with d >= r_i + r_j)
+DUST_INLINE double overlap_over_smaller(double d, double ri, double rj)
 {
-  return (ri + rj - sqrt(rsq)) / (ri < rj ? ri : rj);
+  return (ri + rj - d) / (ri < rj ? ri : rj);
 }
 
 }    // namespace DustAgg

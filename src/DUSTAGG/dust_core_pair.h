@@ -41,10 +41,9 @@ struct ContactLayout {    // offsets of the history blocks
    law and channel template, so that a device kernel keeps the row in registers. */
 DUST_INLINE constexpr ContactLayout contact_layout(int damping_doubles, int channels)
 {
-  return ContactLayout{EVENT_SLOT + 1, EVENT_SLOT + 1 + damping_doubles,
-                       EVENT_SLOT + 1 + damping_doubles + ((channels & (CH_ROLL | CH_SLIDE)) ? 6 : 0),
-                       EVENT_SLOT + 1 + damping_doubles + ((channels & (CH_ROLL | CH_SLIDE)) ? 6 : 0) +
-                           ((channels & CH_TWIST) ? 1 : 0)};
+  const int damp = EVENT_SLOT + 1, ptr = damp + damping_doubles;
+  const int twist = ptr + ((channels & (CH_ROLL | CH_SLIDE)) ? 6 : 0);
+  return ContactLayout{damp, ptr, twist, twist + ((channels & CH_TWIST) ? 1 : 0)};
 }
 
 struct PairContactInput {

@@ -244,12 +244,18 @@ void PairDustJKR::layout_history()
   // the plain half list carries no touch bit, so fix NEIGH_HISTORY must look up every neighbor's row (both laws)
   beyond_contact = 1;
   channels = (rolling_mode ? CH_ROLL : 0) | (sliding_mode ? CH_SLIDE : 0) | (twisting_mode ? CH_TWIST : 0);
-  static_assert(EVENT_SLOT + 1 == 1 + Registry::normal_laws[0].history, "the normal-law block is the event force");
   const ContactLayout L = contact_layout(Registry::damping_laws[damping_law].history, channels);
   off_damp = L.damp;
   off_ptr = L.ptr;
   off_twist = L.twist;
   size_history = L.size;
+}
+
+// the layout a kernel was compiled with against the one its history fix was created with (CPU and kk kernels)
+void PairDustJKR::check_kernel_layout(const ContactLayout &L)
+{
+  if (L.size != size_history || L.ptr != off_ptr || L.twist != off_twist || L.damp != off_damp)
+    error->all(FLERR, "Pair dust/jkr: the kernel's history layout differs from the history fix's (a DUSTAGG bug)");
 }
 
 /* ----------------------------------------------------------------------
@@ -529,8 +535,7 @@ template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NE
   const bool history_update = (update->setupflag == 0);
   // the layout as a constant of the law and channels (layout_history's, from the law's index)
   constexpr ContactLayout layout = contact_layout(Registry::LawHistory<Damping>::value, CH);
-  if (layout.size != size_history || layout.ptr != off_ptr)
-    error->all(FLERR, "Pair dust/jkr: the kernel's history layout differs from the history fix's (a DUSTAGG bug)");
+  check_kernel_layout(layout);
   constexpr int nh = layout.size;
   constexpr bool POINTERS = (CH & (CH_ROLL | CH_SLIDE)) != 0;
   if (POINTERS) update_rotations();

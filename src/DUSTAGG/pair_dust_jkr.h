@@ -178,6 +178,7 @@ class PairDustJKR : public Pair {
   void check_overlaps(bool setup);
   void overlap_error(bool setup, double worst, double worst_d, tagint *tw);    // (collective)
   void check_radii_vs_cutoff();
+  void check_kernel_layout(const DustAgg::ContactLayout &L);    // error unless L is the history fix's layout
   void unresolved_break(const DustAgg::PairContactInput &in, const DustAgg::ContactScales &sc, double booked,
                         tagint ta, tagint tb);
 

@@ -223,7 +223,7 @@ void PairDustJKR::check_overlaps(bool setup)
       const double rsq = dx * dx + dy * dy + dz * dz, radsum = radius[i] + radius[j];
       if (rsq >= radsum * radsum) continue;
       const double d = sqrt(rsq), delta = radsum - d;
-      const double ratio = overlap_over_smaller(rsq, radius[i], radius[j]);    // (the kk style's measure)
+      const double ratio = overlap_over_smaller(d, radius[i], radius[j]);    // (the kk style's measure)
       if (ratio > worst) {
         worst = ratio;
         worst_d = d;
