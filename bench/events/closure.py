@@ -14,7 +14,13 @@ dt = T_fast/DIV with T_fast = the shortest contact period of compute dust/scales
 |E_tot(t) - E_tot(0)| over the run (compute dust/energy [6], sampled every 1/100 of the run) divided by the energy
 dissipated over the run (the growth of the book entries breaking + creation + damping + rolling + sliding + twisting
 from the setup to the end; the setup books the creation of the contacts the scene starts with, which is no dissipation).
-Writes closure.csv and closure.png.  A DIV may be fractional (a sweep such as 28.5,28.8,...,31.5 moves where the
+Writes closure.csv and closure.png.  --series samples every step and estimates the live contacts' E - H~ (the
+velocity-Verlet fluctuation, H~ the modified energy) from three consecutive steps,
+H~ - E = (h^2/12) d^2W/dt^2 + (h^2/24) sum(|F|^2/m + |T|^2/I), W = U + book (continuous through the events), which
+follows from H~ - E = h^2 U''(v,v)/12 - h^2 F.M^-1.F/24 (smooth steps only; an event step's sample is not
+meaningful); closure_final_shadow is the closure with it removed, the median over the last tenth of the run (the
+lasting part of a bound final state; an event step's sample is an outlier); its closure max is over every step.
+A DIV may be fractional (a sweep such as 28.5,28.8,...,31.5 moves where the
 steps fall against the events); closure_final_signed is the signed final closure, whose mean over such a sweep is
 the lasting part of the closure (free scenes: oblique).
 
@@ -23,7 +29,7 @@ the lasting part of the closure (free scenes: oblique).
 The 2 x 2000 collision of issue 15: --n 2000 --scenes aggregate --tag aggregate2000 (the first 0.6 us: 2 x 2000 at
 2.4 us stopped at T_fast/30 while the break check read the break step's share of a fragment's break at 5 m/s; with
 the whole entry it runs, --time 2.4e-6 --divs 30: closure 7.9e-4 located, 7.4e-4 step, 30 s each, loaded 2-core box)."""
-import argparse, csv, math, os, sys, time
+import argparse, csv, math, os, statistics, sys, time
 
 here = os.path.dirname(os.path.abspath(__file__))
 top = os.path.dirname(os.path.dirname(here))
@@ -38,6 +44,9 @@ ap.add_argument("--time", type=float, default=6e-7, help="physical time of each 
 ap.add_argument("--out", default=os.path.join(here, "results"))
 ap.add_argument("--channels", default="", help="extra pair_style keywords (e.g. 'sliding elastic'): the channel split")
 ap.add_argument("--tag", default="", help="output name closure_TAG.csv/.png")
+ap.add_argument("--series", action="store_true",
+                help="sample every step: closure_TAG_series_<scene>_<div>.csv (E_tot, every compute dust/energy entry,\n"
+                     "the live E - H~ estimate) and the column closure_final_shadow")
 args = ap.parse_args()
 sys.path.insert(0, here)
 from lmpc import Lmp    # noqa: E402
@@ -144,9 +153,24 @@ for scene_name in args.scenes.split(","):
             book0 = {k: L.eq(f"c_e[{k}]") for k in (3, 4, 5, 10, 11, 12, 13)}
             worst, t0 = 0.0, time.process_time()
             chunk = max(1, n // 100)
-            for _ in range(100):
-                L.cmd(f"run {chunk} pre no post no")
-                worst = max(worst, abs(L.eq("c_e[6]") - e0))
+            series = []
+            if args.series:
+                # |F|^2/m + |T|^2/I per atom (solid spheres), summed; thermo makes both computes current each step
+                L.cmd("compute cs_tq all property/atom tqx tqy tqz")
+                L.cmd("variable cs_s atom (fx^2+fy^2+fz^2)/mass+(c_cs_tq[1]^2+c_cs_tq[2]^2+c_cs_tq[3]^2)/(0.4*mass*radius^2)")
+                L.cmd("compute cs_S all reduce sum v_cs_s")
+                L.cmd("thermo_style custom step c_cs_S c_e[6]")
+                L.cmd("run 0 post no")
+                sample = lambda: ([L.eq(f"c_e[{k}]") for k in range(1, 14)], L.eq("c_cs_S"))
+                series.append(sample())
+                for _ in range(100 * chunk):
+                    L.cmd("run 1 pre no post no")
+                    series.append(sample())
+                    worst = max(worst, abs(series[-1][0][5] - e0))
+            else:
+                for _ in range(100):
+                    L.cmd(f"run {chunk} pre no post no")
+                    worst = max(worst, abs(L.eq("c_e[6]") - e0))
             cpu = time.process_time() - t0
             diss = sum(L.eq(f"c_e[{k}]") - book0[k] for k in (3, 4, 5, 10, 11, 12))
             signed = L.eq("c_e[6]") - e0
@@ -155,12 +179,31 @@ for scene_name in args.scenes.split(","):
                                                                   ("f_sliding", 11), ("f_twisting", 12), ("wall_work", 13))}
             natoms = L.eq("count(all)")
             L.close()
+            shadow = {}
+            if series:
+                # W = U (entries 2, 7, 8, 9) + book (3, 4, 5, 10 ... 13): H~ - E at the inner samples
+                W = [sum(e[k - 1] for k in (2, 3, 4, 5, 7, 8, 9, 10, 11, 12, 13)) for e, _ in series]
+                hs = [(W[i + 1] - 2.0 * W[i] + W[i - 1]) / 12.0 + dt * dt / 24.0 * series[i][1]
+                      for i in range(1, len(series) - 1)]
+                et = [e[5] for e, _ in series]
+                # the median over the last tenth of the run (an event step's estimate is an outlier)
+                Ht = [et[i] + hs[i - 1] for i in range(1, len(series) - 1)]
+                shadow["closure_final_shadow"] = (statistics.median(Ht[int(0.9 * len(Ht)):]) - Ht[0]) / diss
+                with open(os.path.join(args.out, f"closure{'_' + args.tag if args.tag else ''}_series_{scene_name}_{div}.csv"),
+                          "w", newline="") as f:
+                    w = csv.writer(f)
+                    w.writerow(["step", "E_tot", "live_H_minus_E"] + [f"e{k}" for k in range(1, 14)] + ["sum_F2_over_m"])
+                    for i in range(1, len(series) - 1):
+                        w.writerow([i, repr(et[i]), repr(hs[i - 1])] + [repr(x) for x in series[i][0]] + [repr(series[i][1])])
             rows.append({"scene": scene_name, "channels": args.channels or "all inelastic", "events": events,
                          "Tfast_over_dt": div, "natoms": int(natoms),
                          "steps": 100 * chunk, "E_kin0": k0, "dissipated": diss, "closure_max_rel": worst / diss,
-                         "closure_final_rel": final / diss, "closure_final_signed": signed / diss, "cpu_s": cpu, **parts})
+                         "closure_final_rel": final / diss, "closure_final_signed": signed / diss, "cpu_s": cpu, **parts,
+                         **shadow})
             print(f"{scene_name:9s} {events:8s} T_fast/{div:<5g} N={int(natoms)} dissipated {diss:.3e} J, "
-                  f"closure max {worst / diss:.3e} final {signed / diss:+.3e} ({cpu:.1f} s)", flush=True)
+                  f"closure max {worst / diss:.3e} final {signed / diss:+.3e}"
+                  + (f" (without the live E - H~: {shadow['closure_final_shadow']:+.3e})" if shadow else "")
+                  + f" ({cpu:.1f} s)", flush=True)
 for scene_name in args.scenes.split(","):
     for events in args.events.split(","):
         sel = [x for x in rows if x["scene"] == scene_name and x["events"] == events]
@@ -172,7 +215,7 @@ for scene_name in args.scenes.split(","):
             b["order_from_previous"] = o
 name = "closure" + (f"_{args.tag}" if args.tag else "")
 with open(os.path.join(args.out, name + ".csv"), "w", newline="") as f:
-    keys = list(rows[0].keys()) + ["order_from_previous"]
+    keys = list(dict.fromkeys([k for r in rows for k in r] + ["order_from_previous"]))
     w = csv.DictWriter(f, fieldnames=keys)
     w.writeheader()
     w.writerows(rows)
