@@ -8,6 +8,9 @@
              VWALL (fix wall/dust, periodic in x and y), for a fixed physical time;
   oblique    two silicate monomers colliding at VIMP with the offset 0.6 (2 r) across (one contact that slides;
              free before and after, so the final closure is the lasting part alone), for a fixed physical time;
+  triple     a relaxed dimer (two silicate monomers at the equilibrium overlap delta0) hit at VIMP by a third monomer,
+             offset 0.6 r across: the smallest scene whose closure has the lasting dt^2 term of the aggregates (the
+             dimer breaks, the new pair slides and breaks; free at the end), for a fixed physical time;
   compression  a random-ballistic-deposition cake (dust_aggregate rbd, ~100 monomers, periodic in x and y) between
              two walls that both move towards each other at VWALL/2 (fix wall/dust vel), for a fixed physical time.
 dt = T_fast/DIV with T_fast = the shortest contact period of compute dust/scales (sliding).  Closure: the largest
@@ -121,6 +124,21 @@ def oblique(L, events):
         L.cmd(c)
 
 
+def triple(L, events):
+    # C (id 1) moving +y at VIMP/2 towards the dimer B (id 2) - A (id 3) moving -y, B 0.6 r across from C
+    common(L, events)
+    d0, g, b = 1.663e-10, 1e-8, 0.4 * r    # delta0 (compute dust/scales, column 7), the gap to C, B's x
+    for c in ["boundary f f f", "region box block -8e-6 8e-6 -8e-6 8e-6 -8e-6 8e-6 units box", "create_box 1 box",
+              f"create_atoms 1 single {r!r} {-(r + g)!r} 0 units box", f"create_atoms 1 single {b!r} {r + g!r} 0 units box",
+              f"create_atoms 1 single {b - (2 * r - d0)!r} {r + g!r} 0 units box",
+              f"set type 1 diameter {2 * r!r}", f"set type 1 density {rho}", "group c id 1", "group ab id 2:3",
+              f"velocity c set 0 {0.5 * args.vimp} 0 units box", f"velocity ab set 0 {-0.5 * args.vimp} 0 units box",
+              f"pair_style dust/jkr {evkw(events)} dtcheck warn", f"pair_coeff * * {mat} silicate_seizinger2012",
+              "neighbor 1e-7 bin", "neigh_modify delay 0 every 1 check yes", "fix nve all nve/sphere",
+              "fix orient all dust/orient"]:
+        L.cmd(c)
+
+
 def t_fast(build):
     L = Lmp()
     build(L, args.events.split(",")[0])
@@ -134,7 +152,8 @@ def t_fast(build):
 
 rows = []
 for scene_name in args.scenes.split(","):
-    build = {"aggregate": aggregate, "walls": walls, "compression": compression, "oblique": oblique}[scene_name]
+    build = {"aggregate": aggregate, "walls": walls, "compression": compression, "oblique": oblique,
+             "triple": triple}[scene_name]
     T = t_fast(build)
     for events in args.events.split(","):
         for div in [float(d) if "." in d else int(d) for d in args.divs.split(",")]:
