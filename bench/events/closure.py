@@ -150,6 +150,7 @@ def t_fast(build):
     return T
 
 
+name = "closure" + (f"_{args.tag}" if args.tag else "")    # the output files' stem
 rows = []
 for scene_name in args.scenes.split(","):
     build = {"aggregate": aggregate, "walls": walls, "compression": compression, "oblique": oblique,
@@ -208,8 +209,7 @@ for scene_name in args.scenes.split(","):
                 # the median over the last tenth of the run (an event step's estimate is an outlier)
                 Ht = [et[i] + hs[i - 1] for i in range(1, len(series) - 1)]
                 shadow["closure_final_shadow"] = (statistics.median(Ht[int(0.9 * len(Ht)):]) - Ht[0]) / diss
-                with open(os.path.join(args.out, f"closure{'_' + args.tag if args.tag else ''}_series_{scene_name}_{div}.csv"),
-                          "w", newline="") as f:
+                with open(os.path.join(args.out, f"{name}_series_{scene_name}_{div}.csv"), "w", newline="") as f:
                     w = csv.writer(f)
                     w.writerow(["step", "E_tot", "live_H_minus_E"] + [f"e{k}" for k in range(1, 14)] + ["sum_F2_over_m"])
                     for i in range(1, len(series) - 1):
@@ -232,7 +232,6 @@ for scene_name in args.scenes.split(","):
             o = math.log(a["closure_max_rel"] / b["closure_max_rel"]) / math.log(b["Tfast_over_dt"] / a["Tfast_over_dt"])
             print(f"{scene_name} {events}: order T_fast/{a['Tfast_over_dt']} -> /{b['Tfast_over_dt']}: {o:.2f}")
             b["order_from_previous"] = o
-name = "closure" + (f"_{args.tag}" if args.tag else "")
 with open(os.path.join(args.out, name + ".csv"), "w", newline="") as f:
     keys = list(dict.fromkeys([k for r in rows for k in r] + ["order_from_previous"]))
     w = csv.DictWriter(f, fieldnames=keys)
