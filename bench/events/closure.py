@@ -11,6 +11,10 @@
   triple     a relaxed dimer (two silicate monomers at the equilibrium overlap delta0) hit at VIMP by a third monomer,
              offset 0.6 r across: the smallest scene whose closure has the lasting dt^2 term of the aggregates (the
              dimer breaks, the new pair slides and breaks; free at the end), for a fixed physical time;
+  rolling    a relaxed dimer whose monomers spin about z at +SPIN and -SPIN rad/s (the first also at 0.3 SPIN about y):
+             the contact rolls at its limit, corrected on every step, and then rolls elastically; bound at the end
+             (its lasting part needs --series): the scene of a long run of corrections, which a per-step booking must
+             telescope exactly;
   compression  a random-ballistic-deposition cake (dust_aggregate rbd, ~100 monomers, periodic in x and y) between
              two walls that both move towards each other at VWALL/2 (fix wall/dust vel), for a fixed physical time.
 dt = T_fast/DIV with T_fast = the shortest contact period of compute dust/scales (sliding).  Closure: the largest
@@ -40,6 +44,7 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--n", type=int, default=50, help="monomers per aggregate")
 ap.add_argument("--vimp", type=float, default=5.0)
 ap.add_argument("--vwall", type=float, default=2.0)
+ap.add_argument("--spin", type=float, default=3e6, help="the rolling scene's spin [rad/s]")
 ap.add_argument("--divs", default="30,60,120")
 ap.add_argument("--scenes", default="aggregate,compression")
 ap.add_argument("--events", default="located", help="located and/or step (comma list)")
@@ -139,6 +144,20 @@ def triple(L, events):
         L.cmd(c)
 
 
+def rolling(L, events):
+    # A (id 1) and B (id 2) at the equilibrium overlap delta0 along x, spinning the opposite ways about z
+    common(L, events)
+    d0, w = 1.663e-10, args.spin
+    for c in ["boundary f f f", "region box block -8e-6 8e-6 -8e-6 8e-6 -8e-6 8e-6 units box", "create_box 1 box",
+              f"create_atoms 1 single {-(r - 0.5 * d0)!r} 0 0 units box", f"create_atoms 1 single {r - 0.5 * d0!r} 0 0 units box",
+              f"set type 1 diameter {2 * r!r}", f"set type 1 density {rho}", "group a id 1", "group b id 2",
+              f"set group a omega 0 {0.3 * w!r} {w!r}", f"set group b omega 0 0 {-w!r}",
+              f"pair_style dust/jkr {evkw(events)} dtcheck warn", f"pair_coeff * * {mat} silicate_seizinger2012",
+              "neighbor 1e-7 bin", "neigh_modify delay 0 every 1 check yes", "fix nve all nve/sphere",
+              "fix orient all dust/orient"]:
+        L.cmd(c)
+
+
 def t_fast(build):
     L = Lmp()
     build(L, args.events.split(",")[0])
@@ -154,7 +173,7 @@ name = "closure" + (f"_{args.tag}" if args.tag else "")    # the output files' s
 rows = []
 for scene_name in args.scenes.split(","):
     build = {"aggregate": aggregate, "walls": walls, "compression": compression, "oblique": oblique,
-             "triple": triple}[scene_name]
+             "triple": triple, "rolling": rolling}[scene_name]
     T = t_fast(build)
     for events in args.events.split(","):
         for div in [float(d) if "." in d else int(d) for d in args.divs.split(",")]:
