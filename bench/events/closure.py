@@ -114,48 +114,40 @@ def compression(L, events):
         L.cmd(c)
 
 
-def oblique(L, events):
-    # two monomers 2e-8 m apart approaching at VIMP, offset 0.6 (2 r) across: one oblique contact that slides,
-    # free before and after (E - H~ = 0 at both ends: the final closure is the lasting part alone)
+def monomers(L, events, positions, motion):
+    # free silicate monomers at POSITIONS in an open box, MOTION the commands that group them and set them moving
     common(L, events)
-    x, b = r + 1e-8, 0.6 * r
     for c in ["boundary f f f", "region box block -8e-6 8e-6 -8e-6 8e-6 -8e-6 8e-6 units box", "create_box 1 box",
-              f"create_atoms 1 single {-x!r} {-b!r} 0 units box", f"create_atoms 1 single {x!r} {b!r} 0 units box",
-              f"set type 1 diameter {2 * r!r}", f"set type 1 density {rho}", "group a id 1", "group b id 2",
-              f"velocity a set {0.5 * args.vimp} 0 0 units box", f"velocity b set {-0.5 * args.vimp} 0 0 units box",
+              *[f"create_atoms 1 single {x!r} {y!r} {z!r} units box" for x, y, z in positions],
+              f"set type 1 diameter {2 * r!r}", f"set type 1 density {rho}", *motion,
               f"pair_style dust/jkr {evkw(events)} dtcheck warn", f"pair_coeff * * {mat} silicate_seizinger2012",
               "neighbor 1e-7 bin", "neigh_modify delay 0 every 1 check yes", "fix nve all nve/sphere",
               "fix orient all dust/orient"]:
         L.cmd(c)
+
+
+def oblique(L, events):
+    # two monomers 2e-8 m apart approaching at VIMP, offset 0.6 (2 r) across: one oblique contact that slides,
+    # free before and after (E - H~ = 0 at both ends: the final closure is the lasting part alone)
+    x, b = r + 1e-8, 0.6 * r
+    monomers(L, events, [(-x, -b, 0), (x, b, 0)],
+             ["group a id 1", "group b id 2", f"velocity a set {0.5 * args.vimp} 0 0 units box",
+              f"velocity b set {-0.5 * args.vimp} 0 0 units box"])
 
 
 def triple(L, events):
     # C (id 1) moving +y at VIMP/2 towards the dimer B (id 2) - A (id 3) moving -y, B 0.6 r across from C
-    common(L, events)
     d0, g, b = 1.663e-10, 1e-8, 0.4 * r    # delta0 (compute dust/scales, column 7), the gap to C, B's x
-    for c in ["boundary f f f", "region box block -8e-6 8e-6 -8e-6 8e-6 -8e-6 8e-6 units box", "create_box 1 box",
-              f"create_atoms 1 single {r!r} {-(r + g)!r} 0 units box", f"create_atoms 1 single {b!r} {r + g!r} 0 units box",
-              f"create_atoms 1 single {b - (2 * r - d0)!r} {r + g!r} 0 units box",
-              f"set type 1 diameter {2 * r!r}", f"set type 1 density {rho}", "group c id 1", "group ab id 2:3",
-              f"velocity c set 0 {0.5 * args.vimp} 0 units box", f"velocity ab set 0 {-0.5 * args.vimp} 0 units box",
-              f"pair_style dust/jkr {evkw(events)} dtcheck warn", f"pair_coeff * * {mat} silicate_seizinger2012",
-              "neighbor 1e-7 bin", "neigh_modify delay 0 every 1 check yes", "fix nve all nve/sphere",
-              "fix orient all dust/orient"]:
-        L.cmd(c)
+    monomers(L, events, [(r, -(r + g), 0), (b, r + g, 0), (b - (2 * r - d0), r + g, 0)],
+             ["group c id 1", "group ab id 2:3", f"velocity c set 0 {0.5 * args.vimp} 0 units box",
+              f"velocity ab set 0 {-0.5 * args.vimp} 0 units box"])
 
 
 def rolling(L, events):
     # A (id 1) and B (id 2) at the equilibrium overlap delta0 along x, spinning the opposite ways about z
-    common(L, events)
     d0, w = 1.663e-10, args.spin
-    for c in ["boundary f f f", "region box block -8e-6 8e-6 -8e-6 8e-6 -8e-6 8e-6 units box", "create_box 1 box",
-              f"create_atoms 1 single {-(r - 0.5 * d0)!r} 0 0 units box", f"create_atoms 1 single {r - 0.5 * d0!r} 0 0 units box",
-              f"set type 1 diameter {2 * r!r}", f"set type 1 density {rho}", "group a id 1", "group b id 2",
-              f"set group a omega 0 {0.3 * w!r} {w!r}", f"set group b omega 0 0 {-w!r}",
-              f"pair_style dust/jkr {evkw(events)} dtcheck warn", f"pair_coeff * * {mat} silicate_seizinger2012",
-              "neighbor 1e-7 bin", "neigh_modify delay 0 every 1 check yes", "fix nve all nve/sphere",
-              "fix orient all dust/orient"]:
-        L.cmd(c)
+    monomers(L, events, [(-(r - 0.5 * d0), 0, 0), (r - 0.5 * d0, 0, 0)],
+             ["group a id 1", "group b id 2", f"set group a omega 0 {0.3 * w!r} {w!r}", f"set group b omega 0 0 {-w!r}"])
 
 
 def t_fast(build):
