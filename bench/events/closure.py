@@ -61,6 +61,7 @@ from lmpc import Lmp    # noqa: E402
 os.makedirs(args.out, exist_ok=True)
 mat = os.path.join(top, "potentials", "dustagg.materials")
 r, rho = 0.6e-6, 2650.0
+d0 = 1.663e-10    # the equilibrium overlap delta0 of two monomers (compute dust/scales, column 7)
 
 
 def evkw(events):
@@ -89,7 +90,7 @@ def aggregate(L, events):
 
 def walls(L, events):
     common(L, events)
-    # simple cubic at the contact spacing 2 r - delta0 (delta0 = 1.663e-10 m: compute dust/scales, column 7)
+    # simple cubic at the contact spacing 2 r - d0
     for c in ["boundary p p f", "lattice sc 1.19983e-6 origin 0.5 0.5 0", "region box block 0 5 0 5 -0.6 5.4", "create_box 1 box",
               "region sample block 0 5 0 5 0 4.5", "create_atoms 1 region sample",
               "delete_atoms random fraction 0.4 no all NULL 4711 compress yes",
@@ -137,7 +138,7 @@ def oblique(L, events):
 
 def triple(L, events):
     # C (id 1) moving +y at VIMP/2 towards the dimer B (id 2) - A (id 3) moving -y, B 0.6 r across from C
-    d0, g, b = 1.663e-10, 1e-8, 0.4 * r    # delta0 (compute dust/scales, column 7), the gap to C, B's x
+    g, b = 1e-8, 0.4 * r    # the gap to C, B's x
     monomers(L, events, [(r, -(r + g), 0), (b, r + g, 0), (b - (2 * r - d0), r + g, 0)],
              ["group c id 1", "group ab id 2:3", f"velocity c set 0 {0.5 * args.vimp} 0 units box",
               f"velocity ab set 0 {-0.5 * args.vimp} 0 units box"])
@@ -145,7 +146,7 @@ def triple(L, events):
 
 def rolling(L, events):
     # A (id 1) and B (id 2) at the equilibrium overlap delta0 along x, spinning the opposite ways about z
-    d0, w = 1.663e-10, args.spin
+    w = args.spin
     monomers(L, events, [(-(r - 0.5 * d0), 0, 0), (r - 0.5 * d0, 0, 0)],
              ["group a id 1", "group b id 2", f"set group a omega 0 {0.3 * w!r} {w!r}", f"set group b omega 0 0 {-w!r}"])
 
