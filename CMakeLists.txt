@@ -54,11 +54,13 @@ set(DUSTAGG_SOURCES
   src/DUSTAGG/pair_dust_jkr.cpp
   src/DUSTAGG/pair_dust_jkr_checks.cpp
   src/DUSTAGG/fix_dust_book.cpp
+  src/DUSTAGG/fix_dust_last_force.cpp
   src/DUSTAGG/fix_dust_orient.cpp
   src/DUSTAGG/fix_wall_dust.cpp
   src/DUSTAGG/compute_dust_energy.cpp
   src/DUSTAGG/compute_dust_scales.cpp
   src/DUSTAGG/pair_dust_jkr_scales.cpp
+  src/DUSTAGG/pair_dust_jkr_shadow.cpp
   src/DUSTAGG/dust_contact_graph.cpp
   src/DUSTAGG/compute_dust_aggregate.cpp
   src/DUSTAGG/compute_dust_fragment_atom.cpp

@@ -16,6 +16,7 @@
 #include "compute_dust_scales.h"
 #include "dust_aggregate.h"
 #include "fix_dust_book.h"
+#include "fix_dust_last_force.h"
 #include "fix_dust_orient.h"
 #include "fix_neigh_history_dust.h"
 #include "fix_wall_dust.h"
@@ -137,6 +138,10 @@ static Fix *fix_dust_book_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixDustBook(lmp, argc, argv);
 }
+static Fix *fix_dust_last_force_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixDustLastForce(lmp, argc, argv);
+}
 static Fix *fix_neigh_history_dust_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixNeighHistoryDust(lmp, argc, argv);
@@ -205,6 +210,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 #endif
 #endif
       {"fix", "DUST/BOOK", "DUSTAGG internal energy book", nullptr, (F2) &fix_dust_book_creator},
+      {"fix", "DUST/LAST_FORCE", "DUSTAGG internal last-step forces (shadow bookings)", nullptr,
+       (F2) &fix_dust_last_force_creator},
       {"fix", "NEIGH_HISTORY_DUST", "DUSTAGG internal contact history of pair dust/jkr", nullptr,
        (F2) &fix_neigh_history_dust_creator},
       {"fix", "dust/orient", "DUSTAGG per-atom orientation quaternions", nullptr, (F2) &fix_dust_orient_creator},

@@ -221,14 +221,18 @@ inline void expect_error(const std::vector<std::string> &lines, const std::strin
 struct Closure {
   double max, last;
 };
-inline Closure closure_series(Lmp &L, int steps)
+// the closure series of compute dust/energy's total (element 6), or of another equal-style expression: e.g.
+// "c_e[6]-c_e[14]", the closure of E without the modified energy's live part
+inline Closure closure_series(Lmp &L, int steps, const std::string &expr = "c_e[6]")
 {
-  L.cmd("fix dusttest_fv all vector 1 c_e[6]");
+  L.cmd("variable dusttest_e equal " + expr);
+  L.cmd("fix dusttest_fv all vector 1 v_dusttest_e");
   L.cmd("run " + std::to_string(steps) + " post no");
   const auto s = L.fix_series("dusttest_fv");
   Closure c{0.0, std::fabs(s.back() - s.front())};
   for (double x : s) c.max = std::max(c.max, std::fabs(x - s.front()));
   L.cmd("unfix dusttest_fv");
+  L.cmd("variable dusttest_e delete");
   return c;
 }
 

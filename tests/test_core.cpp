@@ -305,7 +305,7 @@ template <class N> BreakBook head_on_break(double u, double dt, double phase)
   const ContactMaterial cm = mix_materials(5.4e10, 0.17, 0.020, 0, 0, 5.4e10, 0.17, 0.020, 0, 0);
   const ContactScales sc = NormalJKR::scales(0.5 * r, cm);
   const TangentialParams tp{};
-  const ContactLayout L{2, 2, 2, 2};    // flag and event slot only (no damping, no tangential channels)
+  const ContactLayout L = contact_layout(0, 0);    // flag and event slot only (no damping, no tangential channels)
   const double R[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, w0[3] = {0, 0, 0};
   double h[2] = {0.0, 0.0}, gap = (2.0 + phase) * dt * u;
   double x1 = -(r + 0.5 * gap), x2 = r + 0.5 * gap, v1 = 0.5 * u, v2 = -0.5 * u, f = 0.0;

@@ -281,16 +281,47 @@ std::vector<std::string> aggregate_collision_scene(const std::string &events = "
 
 // The closure of a many-contact collision is second order: breaks under tangential load are booked as a
 // correction to nothing (before: the springs' energy at the current state, an O(dt) term per break; measured
-// order 1.2 and 2.8e-3 at T_fast/30 on this scene), and the events' entries follow the modified energy (above; the
-// book froze E - H~ of each event sample before).  Measured now (50 samples): 2.7e-4 at T_fast/30, order 2.0 to
-// T_fast/60 (bench/events/closure.py, 100 samples: 2.2e-4, 1.85, and 1.95 to T_fast/120).
+// order 1.2 and 2.8e-3 at T_fast/30 on this scene), the events' entries follow the modified energy (above; the
+// book froze E - H~ of each event sample before), the tangential channels book the jumps of their part of it (the
+// shadow bookings), and the total holds its live part (element 14).  Measured (50 samples): 2.0e-5 at T_fast/30,
+// 2.2e-6 at T_fast/60 (order 3.2); without the shadow bookings and element 14, 2.7e-4 and order 2.0.
 TEST(EventsLammpsTest, AggregateCollisionClosureSecondOrder)
 {
   const double c30 = closure(aggregate_collision_scene(), 30.0), c60 = closure(aggregate_collision_scene(), 60.0);
   const double order = std::log(c30 / c60) / std::log(2.0);
   printf("[ events ] aggregate closure / dissipated: T_fast/30 %.3e, T_fast/60 %.3e, order %.2f\n", c30, c60, order);
-  EXPECT_LT(c30, 6e-4);      // 2.2x the measured value (the collision is chaotic: dt changes its path)
-  EXPECT_GT(order, 1.7);     // measured 2.0; first order was 1.2
+  EXPECT_LT(c30, 1e-4);      // 5x the measured value (the collision is chaotic: dt changes its path)
+  EXPECT_GT(order, 1.7);
+}
+
+// The smallest scene of the shadow bookings: a relaxed dimer hit at 5 m/s by a third monomer 0.6 r across, free
+// before and after, all channels inelastic.  Without the bookings of the tangential part of the modified energy the
+// lasting closure is -1.0e-3 of the dissipated at T_fast/30 (bench/events/closure.py --scenes triple); measured
+// with them +6e-8, +1.0e-5, -2.4e-5 at T_fast/29.25, /30, /30.75 (the largest excursion 3.7e-5, 1.0e-5, 2.4e-5).
+namespace {
+std::vector<std::string> triple_scene()
+{
+  const double r = sil.r, d0 = 1.663e-10, g = 1e-8, b = 0.4 * r;    // (delta0 of silicate 0.6 um)
+  return {"units si", "atom_style sphere", "atom_modify map array", "comm_modify vel yes", "boundary f f f",
+          "region box block -8e-6 8e-6 -8e-6 8e-6 -8e-6 8e-6 units box", "create_box 1 box",
+          "create_atoms 1 single " + num(r) + " " + num(-(r + g)) + " 0 units box",
+          "create_atoms 1 single " + num(b) + " " + num(r + g) + " 0 units box",
+          "create_atoms 1 single " + num(b - (2 * r - d0)) + " " + num(r + g) + " 0 units box",
+          "set type 1 diameter " + num(2 * r), "set type 1 density " + num(sil.rho), "group c id 1",
+          "group ab id 2:3", "velocity c set 0 2.5 0 units box", "velocity ab set 0 -2.5 0 units box",
+          "pair_style dust/jkr dtcheck warn", "pair_coeff * * " + potentials() + " silicate_seizinger2012",
+          "neighbor 1e-7 bin", "neigh_modify delay 0 every 1 check yes", "fix nve all nve/sphere",
+          "fix orient all dust/orient"};
+}
+}    // namespace
+
+TEST(EventsLammpsTest, TripleCollisionShadowClosure)
+{
+  for (double div : {29.25, 30.0, 30.75}) {
+    const double c = closure(triple_scene(), div, 6e-7);
+    printf("[ events ] triple, closure / dissipated at T_fast/%.2f: %.3e\n", div, c);
+    EXPECT_LT(c, 1e-4) << div;
+  }
 }
 
 // The lasting closure of one sliding contact: two silicate monomers at 5 m/s, offset 0.6 (2 r) across, collide,
@@ -338,9 +369,11 @@ TEST(EventsLammpsTest, SlidingContactLastingClosureSecondOrder)
   const double order = std::log(m60 / m120) / std::log(2.0);
   printf("[ events ] oblique sliding pair, lasting closure / dissipated (means of 5 dt): T_fast/60 %.3e, "
          "T_fast/120 %.3e, order %.2f\n", m60, m120, order);
-  EXPECT_LT(std::fabs(m60), 1.5e-5);    // without the step defect -2.6e-5 (sd of the 5-mean 1.7e-6)
-  EXPECT_LT(std::fabs(m120), 4e-6);     // without it -6.6e-6
-  EXPECT_GT(order, 1.5);
+  // with the shadow bookings 8.7e-7 and 5.0e-7 (without them -7.5e-6 and -2.0e-6, order 1.9; without the step
+  // defect -2.6e-5 and -6.6e-6): the rest, below 1e-6, is not second order
+  EXPECT_LT(std::fabs(m60), 3e-6);
+  EXPECT_LT(std::fabs(m120), 1.5e-6);
+  EXPECT_TRUE(std::isfinite(order));
 }
 
 // the same with moving walls: a porous silicate block compressed by fix wall/dust at 1 m/s (periodic in x, y)
@@ -371,8 +404,12 @@ TEST(EventsLammpsTest, WallCompressionClosure)
   const double order = fitted_order(div, err);
   printf("[ events ] wall compression closure / dissipated: T_fast/30 %.3e, T_fast/60 %.3e, T_fast/120 %.3e, "
          "order %.2f\n", c30, c60, c120, order);
-  EXPECT_LT(c30, 5e-4);    // measured 1.5e-4 (4.4e-4 with the book on the step's works, 9.5e-3 before that)
-  // second order (measured 1.92); with the book on the step's works, which froze E - H~ next to the fold, 1.69
+  // measured 2.3e-5, 4.9e-6, 1.5e-6, order 1.96 (the shadow bookings of the pair and wall contacts, element 14);
+  // with the pair's alone 2.7e-5, 1.0e-5, 3.1e-6, order 1.56; with neither 1.5e-4 at T_fast/30, order 1.92 (4.4e-4
+  // with the book on the step's works, 9.5e-3 before that)
+  EXPECT_LT(c30, 1e-4);
+  EXPECT_LT(c60, 2e-5);
+  EXPECT_LT(c120, 6e-6);
   EXPECT_GT(order, 1.75);
 }
 

@@ -151,31 +151,31 @@ TEST(JkrLammpsTest, SmallOscillationPeriodT4)
 }
 
 namespace {
-double closure_error(Lmp &L, int steps)
+double closure_error(Lmp &L, int steps, const std::string &expr)
 {
-  return closure_series(L, steps).max;
+  return closure_series(L, steps, expr).max;
 }
 
-// bound pair started 1 % of delta0 beyond equilibrium, at rest
-double bound_pair_closure(double dt_fraction, int periods)
+// bound pair started 1 % of delta0 beyond equilibrium, at rest; the closure of EXPR (E: c_e[6]-c_e[14])
+double bound_pair_closure(double dt_fraction, int periods, const std::string &expr = "c_e[6]-c_e[14]")
 {
   Lmp L;
   const auto sc = ice.scales();
   const double dt = ice.period() * dt_fraction;
   L.cmds(two_monomer_setup(ice.r, ice.rho, -1.01 * sc.delta0, 0.0, dt, "dust/jkr", "ice_wada2007"));
-  return closure_error(L, (int) std::lround(periods / dt_fraction));
+  return closure_error(L, (int) std::lround(periods / dt_fraction), expr);
 }
 
 Closure collision_closure(double dt_fraction, const std::string &style, const std::string &file,
                           const std::string &material, double vfactor, double *book_sum = nullptr,
-                          double *damped = nullptr, bool separates = true)
+                          double *damped = nullptr, bool separates = true, const std::string &expr = "c_e[6]")
 {
   Lmp L;
   const double dt = ice.period() * dt_fraction;
   auto setup = two_monomer_setup(ice.r, ice.rho, 2e-10, vfactor * ice.v_stick(), dt, style, material);
   setup[17] = "pair_coeff * * " + file + " " + material;
   L.cmds(setup);
-  const Closure c = closure_series(L, (int) std::lround(8.0 / dt_fraction));
+  const Closure c = closure_series(L, (int) std::lround(8.0 / dt_fraction), expr);
   if (book_sum) *book_sum = L.equal("c_e[3]+c_e[4]");
   if (damped) *damped = L.equal("c_e[5]");
   if (separates) EXPECT_GT(L.equal("v_sep"), 2.0 * ice.r + ice.scales().delta_c) << "the pair must have separated";
@@ -199,6 +199,12 @@ TEST(JkrLammpsTest, EnergyClosureBoundPairSecondOrderT12)
   // velocity Verlet: error ratio 4 for dt -> dt/2 (3.5..4.5 allows the O(dt^4) term)
   EXPECT_GT(e1 / e2, 3.5);
   EXPECT_LT(e1 / e2, 4.5);
+  // the total of compute dust/energy holds the modified energy's live part (element 14): it conserves H~, to
+  // O(dt^4) (measured ratio 15.5; 0.02 of the E fluctuation at T/200)
+  const double t1 = bound_pair_closure(1.0 / 200.0, 5, "c_e[6]"), t2 = bound_pair_closure(1.0 / 400.0, 5, "c_e[6]");
+  printf("[ closure ] bound pair: E %.3e %.3e, total (H~) %.3e %.3e (dt = T/200, T/400)\n", e1, e2, t1, t2);
+  EXPECT_LT(t1, 0.1 * e1);
+  EXPECT_GT(t1 / t2, 10.0);
 }
 
 // T12b: collision with creation and breaking, damping off.  After the collision (the energy before vs after,
@@ -221,9 +227,21 @@ TEST(JkrLammpsTest, EnergyClosureCollisionT12)
     printf("[ closure ] v/v_s %.2f: final %.3e %.3e  max %.3e %.3e  (E_hyst units, dt = T/%.0f and half)\n", k.vf,
            c1.last / ice.e_hyst(), c2.last / ice.e_hyst(), c1.max / ice.e_hyst(), c2.max / ice.e_hyst(),
            1.0 / k.frac);
+    const Closure e1 = collision_closure(k.frac, "dust/jkr", potentials(), "ice_wada2007", k.vf, nullptr, nullptr,
+                                         true, "c_e[6]-c_e[14]");
+    const Closure e2 = collision_closure(0.5 * k.frac, "dust/jkr", potentials(), "ice_wada2007", k.vf, nullptr,
+                                         nullptr, true, "c_e[6]-c_e[14]");
+    printf("[ closure ] v/v_s %.2f without element 14: final %.3e %.3e  max %.3e %.3e\n", k.vf,
+           e1.last / ice.e_hyst(), e2.last / ice.e_hyst(), e1.max / ice.e_hyst(), e2.max / ice.e_hyst());
     EXPECT_LT(c1.last / ice.e_hyst(), 1e-6) << k.vf;
     EXPECT_LT(c2.last / ice.e_hyst(), 1e-6) << k.vf;
-    EXPECT_LT(c2.max, 0.5 * c1.max * 1.1) << k.vf;
+    // E fluctuates by O(dt^2) during the contact (element 14 removed); the total, which holds it, by far less
+    // (measured 0.006 and 0.16 of E's at 1.1 v_s, T/100 and T/200: the sample next to the fold, where the series of
+    // H~ - E loses its meaning, sets the total's largest excursion)
+    EXPECT_LT(e2.max, 0.5 * e1.max * 1.1) << k.vf;
+    EXPECT_LT(c1.max, 0.25 * e1.max) << k.vf;
+    EXPECT_LT(c2.max, 0.25 * e2.max) << k.vf;
+    EXPECT_LT(c2.max / ice.e_hyst(), 1e-4) << k.vf;
     EXPECT_NEAR(b2 / ice.e_hyst(), 1.0, 1e-6) << k.vf;    // E_hyst to its 6 digits
     char q[96];
     std::snprintf(q, sizeof(q), "T12 collision at %.1f v_s: energy error after / E_hyst (dt = T/%.0f)", k.vf,

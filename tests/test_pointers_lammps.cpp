@@ -326,14 +326,15 @@ struct PointerClosure {
   double max, last, dissipated;
 };
 // bound pair, atom 1 given a tangential velocity and a spin; all channels; energy closure over a run
-PointerClosure pointer_closure(double frac, double vt, double w, int periods)
+PointerClosure pointer_closure(double frac, double vt, double w, int periods, const std::string &expr = "c_e[6]")
 {
   Lmp L;
   const double dt = t_fast() * frac;
   L.cmds(pair_scene("dust/jkr", dt));
   L.cmds({"fix nve all nve/sphere", "velocity a set 0 " + num(vt) + " " + num(0.5 * vt) + " units box",
           "set atom 1 omega " + num(w) + " " + num(-0.7 * w) + " " + num(0.4 * w)});
-  L.cmd("fix fv all vector 1 c_e[6]");
+  L.cmd("variable ev equal " + expr);
+  L.cmd("fix fv all vector 1 v_ev");
   L.cmd("run " + std::to_string((int) std::lround(periods / frac)) + " post no");
   const auto s = L.fix_series("fv");
   PointerClosure c{0.0, std::fabs(s.back() - s.front()), L.equal("c_e[10]+c_e[11]+c_e[12]")};
@@ -348,11 +349,18 @@ PointerClosure pointer_closure(double frac, double vt, double w, int periods)
 // shortest contact period) and shrinks with dt
 TEST(PointerLammpsTest, EnergyClosureAllChannelsT12)
 {
-  const auto el1 = pointer_closure(1.0 / 100.0, 0.2, 2e6, 40), el2 = pointer_closure(1.0 / 200.0, 0.2, 2e6, 40);
-  printf("[ closure ] elastic channels: max %.3e %.3e J, dissipated %.1e\n", el1.max, el2.max, el1.dissipated);
+  // E (element 14, the modified energy's live part, removed from the total): Verlet's second order
+  const std::string E = "c_e[6]-c_e[14]";
+  const auto el1 = pointer_closure(1.0 / 100.0, 0.2, 2e6, 40, E), el2 = pointer_closure(1.0 / 200.0, 0.2, 2e6, 40, E);
+  const auto h1 = pointer_closure(1.0 / 100.0, 0.2, 2e6, 40), h2 = pointer_closure(1.0 / 200.0, 0.2, 2e6, 40);
+  printf("[ closure ] elastic channels: max %.3e %.3e J (E), %.3e %.3e J (total, H~), dissipated %.1e\n", el1.max,
+         el2.max, h1.max, h2.max, el1.dissipated);
   EXPECT_EQ(el1.dissipated, 0.0);
   EXPECT_GT(el1.max / el2.max, 3.5);
   EXPECT_LT(el1.max / el2.max, 4.5);
+  // the total conserves H~ (the pointer springs' curvature and the atoms' forces in element 14): O(dt^4)
+  EXPECT_LT(h1.max, 0.1 * el1.max);
+  EXPECT_GT(h1.max / h2.max, 10.0);
   // Verlet's bounded fluctuation, ~(2 pi/100)^2/8 of the oscillation energy (initial kinetic energy ~1.3e-19 J)
   EXPECT_LT(el1.max, 1e-3 * 1.3e-19);
 
@@ -381,7 +389,7 @@ TEST(PointerLammpsTest, ChannelsOffAreAbsent)
     L.cmd("set atom 1 omega 1e7 0 0");
     const auto s = series(L, "v_t1x", 500);
     for (double m : s) EXPECT_EQ(m, 0.0);
-    EXPECT_EQ(history_size(L), 8);    // flag, event force, pointers (6)
+    EXPECT_EQ(history_size(L), 9);    // flag, event force, pointers (6), shadow
     EXPECT_EQ(L.equal("c_e[12]"), 0.0);
   }
   {    // rolling no: pure rolling leaves only round-off torques (the sliding channel sees zeta ~ 1e-17 r)
@@ -390,7 +398,7 @@ TEST(PointerLammpsTest, ChannelsOffAreAbsent)
     L.cmds({"set atom 1 omega 0 0 1e7", "set atom 2 omega 0 0 -1e7"});
     const auto s = series(L, "v_t1z", 500);
     for (double m : s) EXPECT_LT(std::fabs(m), 1e-9 * t.tp.k_r * t.sc.R * t.tp.xi_crit);
-    EXPECT_EQ(history_size(L), 9);    // flag, event force, pointers (6), twist
+    EXPECT_EQ(history_size(L), 10);    // flag, event force, pointers (6), twist, shadow
   }
   {    // all off: no pointer or twist history at all
     Lmp L;

@@ -120,20 +120,23 @@ TEST(WallPeriodicTest, GluedMonomerFollowsRetreatingWallEnergyCloses)
   L.cmd("variable etot equal c_e[6]");
   L.cmd("variable work equal -c_e[13]");
   L.cmd("variable nc equal f_w[1][4]");
-  L.cmd("fix fv all vector 1 v_vz1 v_gap v_etot v_work v_nc");
+  L.cmd("variable e14 equal c_e[14]");
+  L.cmd("fix fv all vector 1 v_vz1 v_gap v_etot v_work v_nc v_e14");
   const int n = (int) std::lround(12.0 * ice.r / (V * dt));    // the wall retreats by 12 r (35 normal periods)
   L.cmd("run " + std::to_string(n) + " post no");
   const auto vz = series(L, "fv", 0), gap = series(L, "fv", 1), e = series(L, "fv", 2), work = series(L, "fv", 3),
-             nc = series(L, "fv", 4);
-  double gmax = 0.0, demax = 0.0, vmean = 0.0;
+             nc = series(L, "fv", 4), e14 = series(L, "fv", 5);
+  double gmax = 0.0, demax = 0.0, vmean = 0.0, dEmax = 0.0;
   for (size_t k = 0; k < vz.size(); ++k) {
     ASSERT_EQ(nc[k], 1.0) << "glued contact lost at step " << k;
     gmax = std::max(gmax, gap[k]);
     demax = std::max(demax, std::fabs(e[k] - e[0]));
+    dEmax = std::max(dEmax, std::fabs(e[k] - e14[k] - e[0] + e14[0]));
     if (2 * k >= vz.size()) vmean += vz[k] / (vz.size() - vz.size() / 2);
   }
   printf("[ periodic ] glued monomer, retreating wall: largest stretch %.3f delta_c,w, mean vz %.4f V, drift %.3e "
-         "of the wall's work %.3e J\n", gmax / w.sc.delta_c, vmean / V, demax / work.back(), work.back());
+         "of the wall's work %.3e J (without element 14: %.3e)\n", gmax / w.sc.delta_c, vmean / V, demax / work.back(),
+         work.back(), dEmax / work.back());
   EXPECT_GT(gmax, w.sc.delta_c);    // stretched past the breaking separation of an unglued contact
   // carried along: the mean velocity of the second half is the wall's (the undamped oscillation about it has an
   // amplitude of V; 3 %: 17 periods in the averaging window, so a part period weighs up to 1/(17 pi))

@@ -193,7 +193,7 @@ for scene_name in args.scenes.split(","):
                 L.cmd("compute cs_S all reduce sum v_cs_s")
                 L.cmd("thermo_style custom step c_cs_S c_e[6]")
                 L.cmd("run 0 post no")
-                sample = lambda: ([L.eq(f"c_e[{k}]") for k in range(1, 14)], L.eq("c_cs_S"))
+                sample = lambda: ([L.eq(f"c_e[{k}]") for k in range(1, 15)], L.eq("c_cs_S"))
                 series.append(sample())
                 for _ in range(100 * chunk):
                     L.cmd("run 1 pre no post no")
@@ -217,13 +217,13 @@ for scene_name in args.scenes.split(","):
                 W = [sum(e[k - 1] for k in (2, 3, 4, 5, 7, 8, 9, 10, 11, 12, 13)) for e, _ in series]
                 hs = [(W[i + 1] - 2.0 * W[i] + W[i - 1]) / 12.0 + dt * dt / 24.0 * series[i][1]
                       for i in range(1, len(series) - 1)]
-                et = [e[5] for e, _ in series]
+                et = [e[5] - e[13] for e, _ in series]    # the total without its live shadow part (element 14)
                 # the median over the last tenth of the run (an event step's estimate is an outlier)
                 Ht = [et[i] + hs[i - 1] for i in range(1, len(series) - 1)]
                 shadow["closure_final_shadow"] = (statistics.median(Ht[int(0.9 * len(Ht)):]) - Ht[0]) / diss
                 with open(os.path.join(args.out, f"{name}_series_{scene_name}_{div}.csv"), "w", newline="") as f:
                     w = csv.writer(f)
-                    w.writerow(["step", "E_tot", "live_H_minus_E"] + [f"e{k}" for k in range(1, 14)] + ["sum_F2_over_m"])
+                    w.writerow(["step", "E_tot", "live_H_minus_E"] + [f"e{k}" for k in range(1, 15)] + ["sum_F2_over_m"])
                     for i in range(1, len(series) - 1):
                         w.writerow([i, repr(et[i]), repr(hs[i - 1])] + [repr(x) for x in series[i][0]] + [repr(series[i][1])])
             rows.append({"scene": scene_name, "channels": args.channels or "all inelastic", "events": events,

@@ -18,7 +18,7 @@
 
 using namespace LAMMPS_NS;
 
-static constexpr int NVEC = 13;
+static constexpr int NVEC = 14;
 static constexpr int TOTAL = 5;    // index of the total (element 6); the scalar
 
 ComputeDustEnergy::ComputeDustEnergy(LAMMPS *lmp, int narg, char **arg) : Compute(lmp, narg, arg), pair(nullptr), disc_groups(0)
@@ -79,12 +79,30 @@ void ComputeDustEnergy::compute_vector()
   }
   one[0] += one[1];
   const double *et = pair->tangential_energy();
-  double sendbuf[5] = {one[0], pair->eng_vdwl - et[0] - et[1] - et[2], et[0], et[1], et[2]}, recv[5];
+  double sendbuf[5] = {one[0], pair->eng_vdwl - et[0] - et[1] - et[2], et[0], et[1], et[2]};
   for (auto *w : walls) {
     w->sync_output();
     for (int k = 0; k < 4; ++k) sendbuf[1 + k] += w->energy[k];
   }
-  MPI_Allreduce(sendbuf, recv, 5, MPI_DOUBLE, MPI_SUM, world);
+  // H~ - E, the modified energy's live part (the book follows H~): the contacts' curvature terms from the pair,
+  // minus (h^2/24) sum (|F|^2/m + |T|^2/I) of the atoms (full-step E; pair_dust_jkr_shadow.cpp)
+  double **f = atom->f, **torque = atom->torque;
+  double atoms = 0.0;
+  for (int i = 0; i < nlocal; ++i) {
+    const double inertia = ((mask[i] & disc_groups) ? 0.5 : 0.4) * rmass[i] * radius[i] * radius[i];
+    atoms += (f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2]) / rmass[i] +
+        (torque[i][0] * torque[i][0] + torque[i][1] * torque[i][1] + torque[i][2] * torque[i][2]) / inertia;
+  }
+  const double h = update->dt;
+  double send[6], recv[6];
+  for (int k = 0; k < 5; ++k) send[k] = sendbuf[k];
+  // (the Kokkos styles book no shadow and keep the closure of E: element 14 stays 0)
+  send[5] = 0.0;
+  if (!pair->kokkosable) {
+    send[5] = pair->live_shadow() - h * h / 24.0 * force->ftm2v * force->ftm2v * force->mvv2e * atoms;
+    for (auto *w : walls) send[5] += w->live_shadow();
+  }
+  MPI_Allreduce(send, recv, 6, MPI_DOUBLE, MPI_SUM, world);
   double book[PairDustJKR::NBOOK];
   pair->fix_book->totals(book);
   // the first six entries keep their meaning as channels are added
@@ -100,6 +118,7 @@ void ComputeDustEnergy::compute_vector()
   vector[10] = book[PairDustJKR::BOOK_SLIDE];
   vector[11] = book[PairDustJKR::BOOK_TWIST];
   vector[12] = book[PairDustJKR::BOOK_WALL_WORK];
+  vector[13] = recv[5];
   double total = 0.0;
   for (int k = 0; k < NVEC; ++k)
     if (k != TOTAL) total += vector[k];

@@ -16,9 +16,8 @@
 #include "dust_core_damping.h"
 #include "dust_core_normal.h"
 #include "dust_core_rotation.h"
+#include "dust_core_shadow.h"
 #include "dust_core_tangential.h"
-
-#include <type_traits>
 
 namespace DustAgg {
 
@@ -32,18 +31,20 @@ namespace DustAgg {
    ====================================================================== */
 
 struct ContactLayout {    // offsets of the history blocks
-  int damp, ptr, twist, size;
+  int damp, ptr, twist, shadow, size;
 };
 
 /* The layout of a damping law's block (its doubles, dust_core_registry.h) and the channel bits: [flag | event force
-   | damping | pointers n_a^b, n_b^b (6, rolling or sliding) | twist angle (1)]; a disabled channel has no block.
+   | damping | pointers n_a^b, n_b^b (6, rolling or sliding) | twist angle (1) | shadow (1, any tangential channel:
+   the chained self part of Phi, dust_core_shadow.h)]; a disabled channel has no block.
    pair dust/jkr sizes its history fix with it at run time; the kernels take it as a compile-time constant of their
    law and channel template, so that a device kernel keeps the row in registers. */
 DUST_INLINE constexpr ContactLayout contact_layout(int damping_doubles, int channels)
 {
   const int damp = EVENT_SLOT + 1, ptr = damp + damping_doubles;
   const int twist = ptr + ((channels & (CH_ROLL | CH_SLIDE)) ? 6 : 0);
-  return ContactLayout{damp, ptr, twist, twist + ((channels & CH_TWIST) ? 1 : 0)};
+  const int shadow = twist + ((channels & CH_TWIST) ? 1 : 0);
+  return ContactLayout{damp, ptr, twist, shadow, shadow + (channels ? 1 : 0)};
 }
 
 struct PairContactInput {
@@ -60,6 +61,10 @@ struct PairContactInput {
   double weight;             // share of this copy of the pair in global sums (1/2 for newton-off ghost pairs)
   bool history_update;       // false during the setup of a run
   bool need_energy = true;   // U_N wanted in the result (energy steps); events compute what they book regardless
+  // the shadow bookings (kernels with SHADOW, dust_core_shadow.h): the previous step's total force and torque on a
+  // and b (6 doubles each) and their masses
+  const double *Fa = nullptr, *Fb = nullptr;
+  double ma = 0.0, mb = 0.0;
 };
 
 struct PairContactResult {
@@ -71,20 +76,6 @@ struct PairContactResult {
   double book[Book::N];      // energy booked by this evaluation (weighted)
   double break_total;        // a break's whole entry (break_total_entry); < 0: not resolved by the step; 0: none
 };
-
-// R: the reduced radius of ra, rb (ContactScales::R); inv_r: 1/|x_a - x_b|
-template <int CH, class Rolling = RollingPointer>
-DUST_FORCE_INLINE void pointer_forces(const double *n1, const double *n2, const double *nab, double ra, double rb,
-                                      double R, double inv_r, const TangentialParams &tp, TangentialOut &o)
-{
-  if (std::is_same<Rolling, RollingPointer>::value) {
-    // the pointer law and sliding on the same projections, with one cross product per pointer
-    pointer_spring_forces<(CH & CH_ROLL) != 0, (CH & CH_SLIDE) != 0>(n1, n2, nab, R, ra, rb, inv_r, tp, o);
-  } else {
-    if (CH & CH_ROLL) Rolling::forces(n1, n2, nab, R, inv_r, tp, o);
-    if (CH & CH_SLIDE) sliding_forces(n1, n2, nab, ra, rb, inv_r, tp, o);
-  }
-}
 
 // after a pointer correction: re-evaluate the pointer forces (into o) and return the energy to book
 template <int CH, class Rolling = RollingPointer>
@@ -124,11 +115,15 @@ DUST_INLINE double pointer_step_defect(const double *n1, const double *n2, const
   return step_defect(op, o, vab, in.wa, in.wb, dt);
 }
 
-template <class Normal, class Damping, int CH, class Rolling = RollingPointer>
+/* SHADOW: book the jumps of the tangential channels' share of the modified energy Phi at creations, breaks and
+   pointer corrections (dust_core_shadow.h; it needs in.Fa, in.Fb, in.ma, in.mb).  Without it the closure of an
+   aggregate is first order in dt (2 x 2000 monomers: -2.3e-4 of the dissipation at T_fast/30, -1.1e-5 with it). */
+template <class Normal, class Damping, int CH, class Rolling = RollingPointer, bool SHADOW = false>
 DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactScales &sc, const ContactMaterial &cm,
                               const TangentialParams &tp, const ContactLayout &L, double *h, PairContactResult &out)
 {
   constexpr bool POINTERS = (CH & (CH_ROLL | CH_SLIDE)) != 0;
+  constexpr bool SH = SHADOW && CH != 0;
   constexpr bool LOCATED = EventScheme<Normal>::located;    // [events]
   for (int k = 0; k < 3; ++k) out.f_i[k] = out.t_i[k] = out.t_j[k] = out.u_tan[k] = 0.0;
   for (int k = 0; k < Book::N; ++k) out.book[k] = 0.0;
@@ -165,6 +160,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
   }
   const bool had = (h[0] != 0.0);
   if (!had && rsq >= radsum * radsum) return;    // no contact, none to be made
+  const bool was_created = SH && had && flag_is_created(h[0]);
   const double r = sqrt(rsq);
   const double delta = radsum - r;
   const double inv_r = 1.0 / r;
@@ -176,10 +172,12 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
     // minus the work of the last half-kick; the tangential springs as the break's correction (below)
     double flag = 0.0;    // [events]
     double late = 0.0;    // [events] the work of the located break force's second half-kick (next step)
+    double F_last = 0.0;    // the elastic force of the last state
     if (in.history_update) {
       const double p[3] = {dx[0] - dt * vr[0], dx[1] - dt * vr[1], dx[2] - dt * vr[2]};
       const double rp = sqrt(dot3(p, p));
       const NormalState last = Normal::evaluate(radsum - rp, sc);
+      F_last = last.force;
       const double u_half = dot3(vr, p) / rp;    // after the half-kick
       const double J_el = 0.5 * dt * last.force;
       const double J_d = Damping::enabled ? 0.5 * dt * s * h[L.damp + 2] : 0.0;
@@ -236,6 +234,16 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
         if (in.history_update) U -= 0.5 * dt * (dot3(ot.M1, in.wa) + dot3(ot.M2, in.wb));
       }
       out.book[Book::BREAK] += w * U;
+      if (SH && in.history_update) {
+        // the contact's share of Phi leaves with it: the last state rebuilt, or the self part chained by a run
+        double n1[3] = {0.0, 0.0, 0.0}, n2[3] = {0.0, 0.0, 0.0};
+        if (POINTERS) load_pointers(&h[L.ptr], s, in.Ra, in.Rb, n1, n2);
+        ShadowOwn own;
+        const ShadowPart P = shadow_phi_before<CH, Rolling>(in, sc.R, tp, n1, n2, F_last,
+                                                            (CH & CH_TWIST) ? s * h[L.twist] : 0.0, own);
+        const double S = s * h[L.shadow];
+        out.book[Book::BREAK] += w * ((S != 0.0 ? S : P.self) + P.cross);
+      }
     }
     if (in.history_update) out.break_total = break_total_entry<Normal>(out.book[Book::BREAK], late);
     // [events] a located break keeps the row one step, flagged with phi (damping: delta_{n-1} for the setup)
@@ -282,6 +290,18 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
       store_pointers(&h[L.ptr], s, in.Ra, in.Rb, na, nab);
     }
     if (CH & CH_TWIST) h[L.twist] = 0.0;
+    if (SH && in.history_update) {
+      // the new contact's share of Phi appears: booked at the estimate of state n+1, its self part kept in the row
+      // for the next step (which closes it, or chains it through a run of corrections)
+      double n1[3] = {0.0, 0.0, 0.0}, n2[3] = {0.0, 0.0, 0.0};
+      if (POINTERS) load_pointers(&h[L.ptr], s, in.Ra, in.Rb, n1, n2);
+      double vf[3], waf[3], wbf[3];
+      shadow_full_velocities(in, +1.0, vr, vf, waf, wbf);
+      const double Z[3] = {0.0, 0.0, 0.0};
+      const ShadowPart P = shadow_phi<CH, Rolling>(in, sc.R, tp, dx, vf, n1, n2, waf, wbf, 0.0, fel, Z, Z, Z);
+      out.book[Book::CREATE] -= w * (P.self + P.cross);
+      h[L.shadow] = s * P.self;
+    }
   }
   out.touch = true;
   const double u_half = dot3(vr, dx) * inv_r;    // separation speed along dx
@@ -338,6 +358,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
     }
     TangentialOut o;
     tangential_zero(o);
+    bool jump_booked = false;    // SH: this step booked the jump of Phi (a correction)
     if (POINTERS) {
       double n1[3], n2[3];
       load_pointers(&h[L.ptr], s, in.Ra, in.Rb, n1, n2);
@@ -364,9 +385,39 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
                                          (corrected ? 0.0 : eps));
             corrected = true;
           }
+          if (SH && corrected) {
+            // the jump of Phi over the corrected step: state n rebuilt with the trial pointers, the estimate of
+            // state n+1 with the corrected ones, G of this step; the self part chained through a run
+            double t1[3], t2[3];
+            load_pointers(&h[L.ptr], s, in.Ra, in.Rb, t1, t2);
+            const double pht = (CH & CH_TWIST) ? s * h[L.twist] : 0.0;
+            ShadowOwn own;
+            const ShadowPart Pk = shadow_phi_before<CH, Rolling>(in, sc.R, tp, t1, t2, fn, pht, own);
+            double vf[3], waf[3], wbf[3];
+            shadow_full_velocities(in, +1.0, vr, vf, waf, wbf);
+            const ShadowPart P1 = shadow_phi<CH, Rolling>(in, sc.R, tp, dx, vf, n1, n2, waf, wbf, pht + dphi, fn,
+                                                          own.C, own.Ma, own.Mb);
+            const double S = s * h[L.shadow];
+            out.book[over_s ? Book::SLIDE : Book::ROLL] +=
+                w * ((S != 0.0 ? S : Pk.self) + Pk.cross - P1.self - P1.cross);
+            h[L.shadow] = s * P1.self;
+            jump_booked = true;
+          }
           if (corrected) store_pointers(&h[L.ptr], s, in.Ra, in.Rb, n1, n2);
         }
       }
+    }
+    if (SH && in.history_update && had && !jump_booked && h[L.shadow] != 0.0) {
+      // the first step after a creation or a run of corrections: its estimate of the self part at state n
+      // against the state rebuilt exactly
+      double t1[3] = {0.0, 0.0, 0.0}, t2[3] = {0.0, 0.0, 0.0};
+      if (POINTERS) load_pointers(&h[L.ptr], s, in.Ra, in.Rb, t1, t2);
+      ShadowOwn own;
+      const ShadowPart Pk = shadow_phi_before<CH, Rolling>(in, sc.R, tp, t1, t2, fn,
+                                                           (CH & CH_TWIST) ? s * h[L.twist] : 0.0, own);
+      const int entry = was_created ? Book::CREATE : ((CH & CH_SLIDE) ? Book::SLIDE : Book::ROLL);
+      out.book[entry] += w * (s * h[L.shadow] - Pk.self);
+      h[L.shadow] = 0.0;
     }
     if (CH & CH_TWIST) {
       double phi = s * h[L.twist];

@@ -14,6 +14,8 @@
 #include "dust_core_normal.h"
 #include "dust_core_rotation.h"
 
+#include <type_traits>
+
 namespace DustAgg {
 
 /* ----------------------------------------------------------------------
@@ -390,6 +392,21 @@ struct RollingPointer {
     return wall_correct_rolling(n1, anchor, nw, r, tp);
   }
 };
+
+// the pointer springs of the enabled channels CH (rolling law Rolling, sliding) at pointers n1, n2 and normal nab;
+// R: the reduced radius of ra, rb (ContactScales::R); inv_r: 1/|x_a - x_b|
+template <int CH, class Rolling = RollingPointer>
+DUST_FORCE_INLINE void pointer_forces(const double *n1, const double *n2, const double *nab, double ra, double rb,
+                                      double R, double inv_r, const TangentialParams &tp, TangentialOut &o)
+{
+  if (std::is_same<Rolling, RollingPointer>::value) {
+    // the pointer law and sliding on the same projections, with one cross product per pointer
+    pointer_spring_forces<(CH & CH_ROLL) != 0, (CH & CH_SLIDE) != 0>(n1, n2, nab, R, ra, rb, inv_r, tp, o);
+  } else {
+    if (CH & CH_ROLL) Rolling::forces(n1, n2, nab, R, inv_r, tp, o);
+    if (CH & CH_SLIDE) sliding_forces(n1, n2, nab, ra, rb, inv_r, tp, o);
+  }
+}
 
 }    // namespace DustAgg
 

@@ -16,6 +16,7 @@
 #include "dust_core_damping.h"
 #include "dust_core_normal.h"
 #include "dust_core_rotation.h"
+#include "dust_core_shadow.h"
 #include "dust_core_tangential.h"
 
 namespace DustAgg {
@@ -25,10 +26,12 @@ namespace DustAgg {
    As pair_contact with the wall forms: R_w = r, infinite wall mass, the wall pointer is nw, sliding is measured
    from an anchor on the wall (stored relative to the wall point P, so it co-moves).  A glued contact never breaks;
    beyond its limit the normal force continues linearly with the equilibrium stiffness (6/5) E* a0.
-   History h (per atom and wall, not sign-tagged): flag | event force | damping 4 | pointer n1 (3) | anchor (3) | twist.
+   History h (per atom and wall, not sign-tagged): flag | event force | damping 4 | pointer n1 (3) | anchor (3) | twist
+   | shadow (with any tangential channel: the chained self part of the contact's Phi, dust_core_shadow.h).
    ====================================================================== */
 struct WallLayout {
   int damp, ptr, anchor, twist, size;
+  int shadow = 0;    // the shadow slot (with a tangential channel size - 1; read by the SHADOW kernels only)
 };
 
 /* The position a wall contact sees: x unwrapped along the wall plane only, x + (sh - (sh.nw) nw) with sh the
@@ -51,6 +54,10 @@ struct WallContactInput {
   double dt;
   bool history_update;
   bool glue;
+  // the shadow bookings (kernels with SHADOW): the previous step's total force and torque on the particle (6) and
+  // its mass
+  const double *F = nullptr;
+  double m = 0.0;
 };
 
 struct WallContactResult {
@@ -101,13 +108,110 @@ DUST_INLINE double wall_pointer_step_defect(const double *x, const double *n1, c
   return step_defect(op, o, in.vr, in.w, zero, in.dt);
 }
 
-template <class Normal, class Damping, int CH, class Rolling = RollingPointer>
+/* [shadow] A wall contact's part of the modified energy Phi (dust_core_shadow.h) with the wall's forms: the particle
+   alone moves (mass m, I = 2/5 m r^2), its velocity relative to the wall, the anchor co-moving with the wall.
+   Full-step velocities of state n (sign -1) or the estimate of n+1 (+1) from the half-step ones and in.F. */
+DUST_INLINE void wall_shadow_velocities(const WallContactInput &in, double sign, double *vf, double *wf)
+{
+  const double h2 = 0.5 * in.dt * sign, I = 0.4 * in.m * in.r * in.r;
+  for (int k = 0; k < 3; ++k) {
+    vf[k] = in.vr[k] + h2 * in.F[k] * in.inv_m;
+    wf[k] = in.w[k] + h2 * in.F[3 + k] / I;
+  }
+}
+
+// h^2 U''(v, v)/12 of the wall springs at position xs, pointer n1 (lab), anchor: the three-point difference along
+// vf, wf (U0 the springs' energy at the state) and the twist spring's (h^2/12) k_t (w.nw)^2
+template <int CH, class Rolling>
+DUST_INLINE double wall_spring_curvature(const WallContactInput &in, const TangentialParams &tp, const double *xs,
+                                         const double *vf, const double *wf, const double *n1,
+                                         const double *anchor, double U0)
+{
+  const double dt = in.dt;
+  double H = 0.0;
+  if (CH & (CH_ROLL | CH_SLIDE)) {
+    const double xf[3] = {xs[0] + dt * vf[0], xs[1] + dt * vf[1], xs[2] + dt * vf[2]};
+    const double xb[3] = {xs[0] - dt * vf[0], xs[1] - dt * vf[1], xs[2] - dt * vf[2]};
+    const double mw[3] = {-wf[0], -wf[1], -wf[2]};
+    double nf[3], nb[3];
+    rotate_step_back(n1, mw, dt, nf);    // one step forward
+    rotate_step_back(n1, wf, dt, nb);
+    TangentialOut of, ob;
+    tangential_zero(of);
+    tangential_zero(ob);
+    wall_pointer_forces<CH, Rolling>(xf, nf, anchor, in.nw, in.r, tp, of);
+    wall_pointer_forces<CH, Rolling>(xb, nb, anchor, in.nw, in.r, tp, ob);
+    H += 12.0 * shadow_curvature3(of.U_r + of.U_s, ob.U_r + ob.U_s, U0);
+  }
+  if (CH & CH_TWIST) {
+    const double wn = dot3(wf, in.nw);
+    H += tp.k_t * dt * dt * wn * wn;
+  }
+  return H / 12.0;
+}
+
+/* Phi of a wall contact at a state (xs, vf, wf, n1, anchor, twist angle phi_t, normal force Fn): self and cross part
+   with G = F_prev - Csub (Csub, Msub: the contact's force and torque in the previous totals; nullptr: this state's,
+   returned in own either way) */
+template <int CH, class Rolling>
+DUST_INLINE ShadowPart wall_shadow_phi(const WallContactInput &in, const TangentialParams &tp, const double *xs,
+                                       const double *vf, const double *wf, const double *n1, const double *anchor,
+                                       double phi_t, double Fn, const double *Csub, const double *Msub,
+                                       ShadowOwn &own)
+{
+  const double dt = in.dt, I = 0.4 * in.m * in.r * in.r;
+  TangentialOut o;
+  tangential_zero(o);
+  if (CH & (CH_ROLL | CH_SLIDE)) wall_pointer_forces<CH, Rolling>(xs, n1, anchor, in.nw, in.r, tp, o);
+  const double H = wall_spring_curvature<CH, Rolling>(in, tp, xs, vf, wf, n1, anchor, o.U_r + o.U_s);
+  if (CH & CH_TWIST) wall_twisting_forces(phi_t, in.nw, tp, o);
+  for (int k = 0; k < 3; ++k) {
+    own.C[k] = o.F1[k] + Fn * in.nw[k];
+    own.Ma[k] = o.M1[k];
+    own.Mb[k] = 0.0;
+  }
+  const double *Cs = Csub ? Csub : own.C, *Ms = Msub ? Msub : own.Ma;
+  double X = 0.0;
+  for (int k = 0; k < 3; ++k) X += (in.F[k] - Cs[k]) * own.C[k] * in.inv_m + (in.F[3 + k] - Ms[k]) * own.Ma[k] / I;
+  return ShadowPart{H + dt * dt / 12.0 * (dot3(o.F1, o.F1) * in.inv_m + dot3(o.M1, o.M1) / I), dt * dt / 6.0 * X};
+}
+
+// Phi of the state n this step starts from, rebuilt: x_n = x - dt v_r, the trial pointer t1 (lab, n+1) one rotation
+// step back, the anchor of the row, phi_t before this step's increment, fn this step's normal force
+template <int CH, class Rolling>
+DUST_INLINE ShadowPart wall_shadow_phi_before(const WallContactInput &in, const TangentialParams &tp,
+                                              const double *t1, const double *anchor, double fn, double phi_t,
+                                              ShadowOwn &own)
+{
+  const double dt = in.dt;
+  const double xs[3] = {in.x[0] - dt * in.vr[0], in.x[1] - dt * in.vr[1], in.x[2] - dt * in.vr[2]};
+  double n1p[3] = {0.0, 0.0, 0.0};
+  if (CH & (CH_ROLL | CH_SLIDE)) rotate_step_back(t1, in.w, dt, n1p);
+  double vf[3], wf[3];
+  wall_shadow_velocities(in, -1.0, vf, wf);
+  return wall_shadow_phi<CH, Rolling>(in, tp, xs, vf, wf, n1p, anchor, phi_t, fn, nullptr, nullptr, own);
+}
+
+// the lab pointer and the anchor of a wall row (zero where the channel is off)
+template <int CH>
+DUST_INLINE void wall_row_pointer(const WallContactInput &in, const WallLayout &L, const double *h, double *n1,
+                                  double *anchor)
+{
+  for (int d = 0; d < 3; ++d) n1[d] = anchor[d] = 0.0;
+  if (CH & (CH_ROLL | CH_SLIDE)) body_to_space(in.q, &h[L.ptr], n1);
+  if (CH & CH_SLIDE)
+    for (int d = 0; d < 3; ++d) anchor[d] = in.P[d] + h[L.anchor + d];
+}
+
+/* SHADOW: book the jumps of the tangential channels' share of Phi (as pair_contact; it needs in.F and in.m) */
+template <class Normal, class Damping, int CH, class Rolling = RollingPointer, bool SHADOW = false>
 DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactScales &sc, const ContactMaterial &cm,
                                     const TangentialParams &tp, const WallLayout &L, double *h,
                                     WallContactResult &out)
 {
   constexpr bool POINTERS = (CH & (CH_ROLL | CH_SLIDE)) != 0;
   constexpr bool LOCATED = EventScheme<Normal>::located;    // [events]
+  constexpr bool SH = SHADOW && CH != 0;
   for (int k = 0; k < 3; ++k) out.f[k] = out.t[k] = out.u_tan[k] = 0.0;
   for (int k = 0; k < Book::N; ++k) out.book[k] = 0.0;
   out.u_normal = 0.0;
@@ -136,6 +240,7 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
   }
   const bool had = (h[0] != 0.0);
   if (!had && delta < 0.0) return;
+  const bool was_created = SH && had && flag_is_created(h[0]);
   const double u = dot3(in.vr, nw);    // separation speed from the wall
   const bool beyond = !Normal::keeps_contact(delta, sc);
 
@@ -143,8 +248,10 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
     // breaking: as pair_contact, with the wall's last position and infinite wall mass
     double flag = 0.0;    // [events]
     double late = 0.0;    // [events] the work of the located break force's second half-kick (next step)
+    double F_last = 0.0;    // the elastic force of the last state
     if (in.history_update) {
       const NormalState last = Normal::evaluate(delta + dt * u, sc);    // state at x_n
+      F_last = last.force;
       const double J_el = 0.5 * dt * last.force;
       const double J_d = Damping::enabled ? 0.5 * dt * h[L.damp + 2] : 0.0;
       const double J = J_el + J_d;
@@ -195,6 +302,15 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
         if (in.history_update) U -= 0.5 * dt * dot3(ot.M1, in.w);
       }
       out.book[Book::BREAK] += U;
+      if (SH && in.history_update) {
+        // [shadow] the contact's share of Phi leaves with it (as pair_contact)
+        double n1[3], anchor[3];
+        wall_row_pointer<CH>(in, L, h, n1, anchor);
+        ShadowOwn own;
+        const ShadowPart Pn = wall_shadow_phi_before<CH, Rolling>(in, tp, n1, anchor, F_last,
+                                                                  (CH & CH_TWIST) ? h[L.twist] : 0.0, own);
+        out.book[Book::BREAK] += (h[L.shadow] != 0.0 ? h[L.shadow] : Pn.self) + Pn.cross;
+      }
     }
     if (in.history_update) out.break_total = break_total_entry<Normal>(out.book[Book::BREAK], late);
     if (LOCATED && flag != 0.0) h[0] = flag;    // [events] kept one step, flagged with phi
@@ -235,6 +351,17 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
         for (int d = 0; d < 3; ++d) h[L.anchor + d] = x[d] + r * n1[d] - P[d];
     }
     if (CH & CH_TWIST) h[L.twist] = 0.0;
+    if (SH && in.history_update) {
+      // [shadow] the new contact's share of Phi, at the estimate of state n+1; its self part kept (as pair_contact)
+      double n1[3], anchor[3], vf[3], wf[3];
+      wall_row_pointer<CH>(in, L, h, n1, anchor);
+      wall_shadow_velocities(in, +1.0, vf, wf);
+      const double Z[3] = {0.0, 0.0, 0.0};
+      ShadowOwn own;
+      const ShadowPart Pc = wall_shadow_phi<CH, Rolling>(in, tp, x, vf, wf, n1, anchor, 0.0, fel, Z, Z, own);
+      out.book[Book::CREATE] -= Pc.self + Pc.cross;
+      h[L.shadow] = Pc.self;
+    }
   }
   out.touch = true;
 
@@ -271,6 +398,8 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
   if (CH) {
     TangentialOut o;
     tangential_zero(o);
+    bool jump_booked = false;    // [shadow] this step booked the jump of Phi (a correction)
+    const double dphi = ((CH & CH_TWIST) && in.history_update && had) ? dt * dot3(in.w, nw) : 0.0;
     if (POINTERS) {
       double n1[3], anchor[3] = {0, 0, 0};
       body_to_space(in.q, &h[L.ptr], n1);
@@ -281,6 +410,7 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
         // sliding, then rolling, as in pair_contact; each correction books what the kicks miss
         const double zero[3] = {0, 0, 0};
         bool corrected = false;
+        int first = Book::ROLL;    // the entry of the first correction
         // the trial pointer and anchor: the step's defect is booked with the first correction (pointer_step_defect)
         const double n1t[3] = {n1[0], n1[1], n1[2]}, at[3] = {anchor[0], anchor[1], anchor[2]};
         for (int pass = 0; pass < 2; ++pass) {
@@ -293,7 +423,21 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
           const double eps = corrected ? 0.0 : wall_pointer_step_defect<CH, Rolling>(x, n1t, at, in, tp, o);
           out.book[pass == 0 ? Book::SLIDE : Book::ROLL] += correction_booking(o, after, in.vr, in.w, zero, dt) - eps;
           o = after;
+          if (!corrected) first = (pass == 0) ? Book::SLIDE : Book::ROLL;
           corrected = true;
+        }
+        if (SH && corrected) {
+          // [shadow] the jump of Phi over the corrected step (as pair_contact)
+          const double pht = (CH & CH_TWIST) ? h[L.twist] : 0.0;
+          ShadowOwn own, own1;
+          const ShadowPart Pk = wall_shadow_phi_before<CH, Rolling>(in, tp, n1t, at, fn, pht, own);
+          double vf[3], wf[3];
+          wall_shadow_velocities(in, +1.0, vf, wf);
+          const ShadowPart P1 = wall_shadow_phi<CH, Rolling>(in, tp, x, vf, wf, n1, anchor, pht + dphi, fn, own.C,
+                                                             own.Ma, own1);
+          out.book[first] += (h[L.shadow] != 0.0 ? h[L.shadow] : Pk.self) + Pk.cross - P1.self - P1.cross;
+          h[L.shadow] = P1.self;
+          jump_booked = true;
         }
         if (corrected) {
           space_to_body(in.q, n1, &h[L.ptr]);
@@ -302,10 +446,20 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
         }
       }
     }
+    if (SH && in.history_update && had && !jump_booked && h[L.shadow] != 0.0) {
+      // [shadow] the first step after a creation or a run of corrections (as pair_contact)
+      double n1[3], anchor[3];
+      wall_row_pointer<CH>(in, L, h, n1, anchor);
+      ShadowOwn own;
+      const ShadowPart Pk = wall_shadow_phi_before<CH, Rolling>(in, tp, n1, anchor, fn,
+                                                                (CH & CH_TWIST) ? h[L.twist] : 0.0, own);
+      out.book[was_created ? Book::CREATE : ((CH & CH_SLIDE) ? Book::SLIDE : Book::ROLL)] += h[L.shadow] - Pk.self;
+      h[L.shadow] = 0.0;
+    }
     if (CH & CH_TWIST) {
       double phi = h[L.twist];
       if (in.history_update && had) {
-        phi += dt * dot3(in.w, nw);    // phi = int w1.nw dt with w(t+dt/2)
+        phi += dphi;    // phi = int w1.nw dt with w(t+dt/2)
         out.book[Book::TWIST] += correct_twisting(phi, tp);
         h[L.twist] = phi;
       }

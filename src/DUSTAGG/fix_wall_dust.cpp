@@ -17,6 +17,7 @@
 #include "error.h"
 #include "dust_lammps.h"
 #include "fix_dust_book.h"
+#include "fix_dust_last_force.h"
 #include "fix_dust_orient.h"
 #include "force.h"
 #include "input.h"
@@ -212,6 +213,8 @@ void FixWallDust::layout()
   if (ch & PairDustJKR::CH_SLIDE) n += 3;
   off_twist = n;
   if (ch & PairDustJKR::CH_TWIST) n += 1;
+  off_shadow = n;
+  if (ch) n += 1;    // the shadow slot (dust_core_wall.h)
   hw = n;
 }
 
@@ -427,26 +430,55 @@ void FixWallDust::post_force(int)
   }
 }
 
+// the shadow bookings with a tangential channel where the pair keeps the last forces (the CPU pair)
 template <class Normal, class Damping, class Rolling> void FixWallDust::dispatch()
 {
-  dispatch_channel_bits(pair->channel_bits(), [&](auto ch) { eval<Normal, Damping, Rolling, decltype(ch)::value>(); });
+  dispatch_channel_bits(pair->channel_bits(), [&](auto ch) {
+    constexpr int CH = decltype(ch)::value;
+    if (CH != 0 && pair->fix_last_force) eval<Normal, Damping, Rolling, CH, CH != 0>();
+    else eval<Normal, Damping, Rolling, CH, false>();
+  });
 }
 
-template <class Normal, class Damping, class Rolling, int CH> void FixWallDust::eval()
+// the wall's velocity over the step (vel walls: the given one; displace walls: the last step's displacement / dt)
+void FixWallDust::wall_velocity(const Wall &wl, bool history_update, double *vw) const
 {
-  constexpr int TWIST = PairDustJKR::CH_TWIST;
+  for (int d = 0; d < 3; ++d)
+    vw[d] = (wl.moving == 1) ? wl.vel[d] : (history_update ? (wl.disp[d] - wl.disp_prev[d]) / dt : 0.0);
+}
+
+// the contact scales and tangential parameters of wall k for an atom of this type and radius (cached per type)
+template <class Normal> FixWallDust::WallType &FixWallDust::wall_type_for(int k, int type, double r)
+{
+  WallType &wt = wall_type[k * (atom->ntypes + 1) + type];
+  if (wt.r_cached != r) {
+    // the wall limit: reduced radius R_w = r (docs/Howto_dust.rst, Walls)
+    wt.r_cached = r;
+    wt.sc = Normal::scales(r, wt.cm);
+    if (pair->channel_bits()) {
+      wt.tp = tangential_params(wt.sc, wt.cm, wt.xi_crit, wt.rolling_mod, wt.sliding_mod, wt.twisting_mod,
+                                wt.crit_sliding_mod, twist_stiffness,
+                                pair->channel_mode(PairDustJKR::CH_TWIST) == PairDustJKR::CHANNEL_INELASTIC);
+    }
+  }
+  return wt;
+}
+
+template <class Normal, class Damping, class Rolling, int CH, bool SHADOW> void FixWallDust::eval()
+{
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   double *radius = atom->radius, *rmass = atom->rmass;
   int *type = atom->type, *mask = atom->mask;
   imageint *image = atom->image;
-  const int nlocal = atom->nlocal, ntp1 = atom->ntypes + 1;
+  const int nlocal = atom->nlocal;
   // the contact sees the atom's position unwrapped along the wall plane (wall_plane_unwrap)
   const bool any_periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   double xu[3];
   const bool history_update = (update->setupflag == 0);
   if (CH) fix_orient->sync_host();
   double **quat = CH ? fix_orient->quat : nullptr;
-  const WallLayout layout{off_damp, off_ptr, off_anchor, off_twist, hw};
+  const WallLayout layout{off_damp, off_ptr, off_anchor, off_twist, hw, off_shadow};
+  const double *flast = SHADOW ? pair->fix_last_force->last : nullptr;    // (local atoms)
   double book_acc[Book::N] = {0, 0, 0, 0, 0, 0, 0};
   double book_work = 0;
   WallContactResult res;
@@ -458,8 +490,7 @@ template <class Normal, class Damping, class Rolling, int CH> void FixWallDust::
     const double *nw = wl.normal;
     const double P[3] = {wl.point0[0] + wl.disp[0], wl.point0[1] + wl.disp[1], wl.point0[2] + wl.disp[2]};
     double vw[3];
-    for (int d = 0; d < 3; ++d)
-      vw[d] = (wl.moving == 1) ? wl.vel[d] : (history_update ? (wl.disp[d] - wl.disp_prev[d]) / dt : 0.0);
+    wall_velocity(wl, history_update, vw);
     double fsum[3] = {0, 0, 0};    // force on the particles from this wall, this rank
     int ncont = 0;
 
@@ -477,17 +508,7 @@ template <class Normal, class Damping, class Rolling, int CH> void FixWallDust::
                    "impact is too fast for the contact model, or the time step too large",
                    id, atom->tag[i], k + 1, update->ntimestep, delta / r);
 
-      WallType &wt = wall_type[k * ntp1 + type[i]];
-      if (wt.r_cached != r) {
-        // the wall limit: reduced radius R_w = r (docs/Howto_dust.rst, Walls)
-        wt.r_cached = r;
-        wt.sc = Normal::scales(r, wt.cm);
-        if (CH) {
-          wt.tp = tangential_params(wt.sc, wt.cm, wt.xi_crit, wt.rolling_mod, wt.sliding_mod, wt.twisting_mod,
-                                    wt.crit_sliding_mod, twist_stiffness,
-                                    pair->channel_mode(TWIST) == PairDustJKR::CHANNEL_INELASTIC);
-        }
-      }
+      WallType &wt = wall_type_for<Normal>(k, type[i], r);
       WallContactInput in;
       if (any_periodic) {
         domain->unmap(x[i], image[i], xu);
@@ -507,7 +528,11 @@ template <class Normal, class Damping, class Rolling, int CH> void FixWallDust::
       in.dt = dt;
       in.history_update = history_update;
       in.glue = wl.glue;
-      wall_contact<Normal, Damping, CH, Rolling>(in, wt.sc, wt.cm, wt.tp, layout, h, res);
+      if (SHADOW) {
+        in.F = &flast[6 * i];
+        in.m = rmass[i];
+      }
+      wall_contact<Normal, Damping, CH, Rolling, SHADOW>(in, wt.sc, wt.cm, wt.tp, layout, h, res);
       for (int m = 0; m < Book::N; ++m) book_acc[m] += res.book[m];
       // booked dissipation is never negative: a located JKR break whose whole entry is below zero was not resolved
       // by the step (break_total_entry; 0 for events step, whose entry holds its last window's error, and DMT)
@@ -653,7 +678,9 @@ void FixWallDust::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   // a record of another size was written with other pair_style damping/channel keywords (or walls): skip it
-  if (static_cast<int>(extra[nlocal][m]) != 1 + nwall * hw) {
+  // (a file of an earlier version may have this size with another layout: never read with a tangential channel)
+  auto *reader = dynamic_cast<DustHistoryFileReader *>(force->pair);
+  if (static_cast<int>(extra[nlocal][m]) != 1 + nwall * hw || (reader && !reader->history_file_readable())) {
     restart_bad_records++;
     restart_file_hw = (static_cast<int>(extra[nlocal][m]) - 1) / nwall;
     return;
@@ -670,4 +697,87 @@ int FixWallDust::size_restart(int)
 int FixWallDust::maxsize_restart()
 {
   return 1 + nwall * hw;
+}
+
+/* ----------------------------------------------------------------------
+   the live wall contacts' part of H~ - E at the end of the step, this rank's (pair_dust_jkr_shadow.cpp): the
+   normal spring's (a flat wall: no term across the normal) and the wall springs' curvature along the velocity
+   relative to the wall
+------------------------------------------------------------------------- */
+
+double FixWallDust::live_shadow()
+{
+  double sum = 0.0;
+  Registry::with_normal_law(pair->normal(), [&](auto n) {
+    Registry::with_rolling_law(pair->rolling(), [&](auto r) {
+      dispatch_channel_bits(pair->channel_bits(), [&](auto ch) {
+        sum = this->live_shadow_of<decltype(n), decltype(r), decltype(ch)::value>();
+      });
+    });
+  });
+  return sum;
+}
+
+template <class Normal, class Rolling, int CH> double FixWallDust::live_shadow_of()
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double *radius = atom->radius;
+  int *type = atom->type, *mask = atom->mask;
+  imageint *image = atom->image;
+  const bool any_periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
+  if (CH) fix_orient->sync_host();
+  double **quat = CH ? fix_orient->quat : nullptr;
+  const WallLayout layout{off_damp, off_ptr, off_anchor, off_twist, hw, off_shadow};
+  double sum = 0.0, xu[3];
+  for (int k = 0; k < nwall; ++k) {
+    const Wall &wl = walls[k];
+    const double *nw = wl.normal;
+    const double P[3] = {wl.point0[0] + wl.disp[0], wl.point0[1] + wl.disp[1], wl.point0[2] + wl.disp[2]};
+    double vw[3];
+    wall_velocity(wl, true, vw);
+    for (int i = 0; i < atom->nlocal; ++i) {
+      if (!(mask[i] & groupbit)) continue;
+      const double *h = &whist[i][k * hw];
+      if (!flag_is_contact(h[0])) continue;
+      const double r = radius[i];
+      const WallType &wt = wall_type_for<Normal>(k, type[i], r);
+      WallContactInput in;
+      if (any_periodic) {
+        domain->unmap(x[i], image[i], xu);
+        const double sh[3] = {xu[0] - x[i][0], xu[1] - x[i][1], xu[2] - x[i][2]};
+        wall_plane_unwrap(x[i], sh, nw, xu);
+        in.x = xu;
+      } else {
+        in.x = x[i];
+      }
+      for (int d = 0; d < 3; ++d) in.vr[d] = v[i][d] - vw[d];
+      in.q = CH ? quat[i] : nullptr;
+      in.w = omega[i];
+      in.r = r;
+      in.nw = nw;
+      in.P = P;
+      in.dt = dt;
+      const double delta = r - ((in.x[0] - P[0]) * nw[0] + (in.x[1] - P[1]) * nw[1] + (in.x[2] - P[2]) * nw[2]);
+      // the normal spring: the stiffness of the events' 1-D model; a glued wall by three points along the velocity
+      // (its contact passes the fold at -delta_c, where dF/ddelta diverges, into the continuation beyond)
+      const double vn = dot3(in.vr, nw);
+      double term;
+      if (wl.glue) {
+        auto UN = [&](double d) { return wall_normal<Normal>(d, wt.sc, !Normal::keeps_contact(d, wt.sc)).energy; };
+        term = shadow_curvature3(UN(delta - dt * vn), UN(delta + dt * vn), UN(delta));
+      } else {
+        term = shadow_normal_curvature(dt, Normal::stiffness(Normal::evaluate(delta, wt.sc), wt.sc), 0.0, 1.0, vn, vn * vn);
+      }
+      if (CH) {
+        double n1[3], anchor[3];
+        wall_row_pointer<CH>(in, layout, h, n1, anchor);
+        TangentialOut o;
+        tangential_zero(o);
+        if (CH & (CH_ROLL | CH_SLIDE)) wall_pointer_forces<CH, Rolling>(in.x, n1, anchor, nw, r, wt.tp, o);
+        term += wall_spring_curvature<CH, Rolling>(in, wt.tp, in.x, in.vr, in.w, n1, anchor, o.U_r + o.U_s);
+      }
+      sum += term;
+    }
+  }
+  return sum;
 }

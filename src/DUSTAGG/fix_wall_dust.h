@@ -52,6 +52,8 @@ class FixWallDust : public Fix {
   double energy[4];
   // brings energy[] and the wall forces up to date (the Kokkos variant keeps them on the device)
   virtual void sync_output() {}
+  // the live wall contacts' part of the modified energy's offset H~ - E, this rank's (compute dust/energy)
+  double live_shadow();
 
   struct Wall {
     double point0[3];      // a point of the plane at creation
@@ -85,7 +87,7 @@ class FixWallDust : public Fix {
   std::vector<Wall> walls;
   int nwall;
   int hw;                  // history doubles per atom and wall
-  int off_damp, off_ptr, off_anchor, off_twist;
+  int off_damp, off_ptr, off_anchor, off_twist, off_shadow;
   double **whist;          // per atom: nwall * hw
   int restart_bad_records = 0, restart_file_hw = 0;    // restart records of another size (checked in init)
   double dt;
@@ -104,7 +106,10 @@ class FixWallDust : public Fix {
   void check_periods();
   template <class Normal> void periods_for();
   void check_placement();
-  template <class Normal, class Damping, class Rolling, int CH> void eval();
+  template <class Normal, class Damping, class Rolling, int CH, bool SHADOW> void eval();
+  template <class Normal> WallType &wall_type_for(int k, int type, double r);
+  void wall_velocity(const Wall &wl, bool history_update, double *vw) const;
+  template <class Normal, class Rolling, int CH> double live_shadow_of();
   template <class Normal, class Damping, class Rolling> void dispatch();
 };
 

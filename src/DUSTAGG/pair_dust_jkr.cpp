@@ -22,6 +22,7 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_dust_book.h"
+#include "fix_dust_last_force.h"
 #include "dust_lammps.h"
 #include "fix_dust_orient.h"
 #include "fix_neigh_history_dust.h"
@@ -61,6 +62,7 @@ static const char cite_dustagg[] =
 static constexpr const char *HISTORY_ID = "NEIGH_HISTORY_DUST";
 static constexpr const char *HISTORY_DUMMY_ID = "NEIGH_HISTORY_DUST_DUMMY";
 static constexpr const char *BOOK_ID = "DUST_BOOK";
+static constexpr const char *LAST_FORCE_ID = "DUST_LAST_FORCE";
 static constexpr int EVENTS_MAGIC = 0x56454444;    // "DDEV": the event scheme in the restart section
 // radii outside this range (m) are no dust monomers: a warning at init (LAMMPS's default diameter is 1)
 static constexpr double RADIUS_SANE_MIN = 1.0e-9, RADIUS_SANE_MAX = 1.0e-3;
@@ -95,6 +97,7 @@ PairDustJKR::PairDustJKR(LAMMPS *lmp) : Pair(lmp)
   size_history_created = 0;
   fix_history = nullptr;
   fix_book = nullptr;
+  fix_last_force = nullptr;
   dt = update->dt;
   dtcheck = DTCHECK_ERROR;
   nancheck = NANCHECK_ENERGY;
@@ -114,6 +117,7 @@ PairDustJKR::~PairDustJKR()
   if (modify->get_fix_by_id(HISTORY_ID)) modify->delete_fix(HISTORY_ID);
   if (modify->get_fix_by_id(HISTORY_DUMMY_ID)) modify->delete_fix(HISTORY_DUMMY_ID);
   if (modify->get_fix_by_id(BOOK_ID)) modify->delete_fix(BOOK_ID);
+  if (modify->get_fix_by_id(LAST_FORCE_ID)) modify->delete_fix(LAST_FORCE_ID);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -427,6 +431,16 @@ void PairDustJKR::init_style()
   fix_book = dynamic_cast<FixDustBook *>(modify->get_fix_by_id(BOOK_ID));
   if (!fix_book) fix_book = dynamic_cast<FixDustBook *>(modify->add_fix(fmt::format("{} all DUST/BOOK {}", BOOK_ID, (int) NBOOK)));
   if (!fix_book) error->all(FLERR, "Pair style dust/jkr could not create its energy book fix");
+  // the shadow bookings of the tangential channels read the last step's total forces (CPU kernels; the Kokkos
+  // styles do not book them)
+  fix_last_force = nullptr;
+  if (channels && !kokkosable) {
+    fix_last_force = dynamic_cast<FixDustLastForce *>(modify->get_fix_by_id(LAST_FORCE_ID));
+    if (!fix_last_force)
+      fix_last_force = dynamic_cast<FixDustLastForce *>(
+          modify->add_fix(fmt::format("{} all DUST/LAST_FORCE", LAST_FORCE_ID)));
+    if (!fix_last_force) error->all(FLERR, "Pair style dust/jkr could not create its last-force fix");
+  }
   check_unmatched_restart_fixes();
 
   dt = update->dt;
@@ -540,6 +554,14 @@ template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NE
   constexpr bool POINTERS = (CH & (CH_ROLL | CH_SLIDE)) != 0;
   if (POINTERS) update_rotations();
   const double *rot = rotation;
+  // the shadow bookings (CH != 0): the last step's total force and torque of owned and ghost atoms
+  constexpr bool SHADOW = CH != 0;
+  const double *flast = nullptr;
+  if (SHADOW) {
+    if (!fix_last_force) error->all(FLERR, "Pair dust/jkr: the last-force fix is missing (a DUSTAGG bug)");
+    if (history_update) comm->forward_comm(fix_last_force);
+    flast = fix_last_force->last;
+  }
 
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
@@ -616,8 +638,14 @@ template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NE
         in.wa = &wf[3 * a];
         in.wb = &wf[3 * b];
       }
+      if (SHADOW) {
+        in.Fa = &flast[6 * a];
+        in.Fb = &flast[6 * b];
+        in.ma = rmass[a];
+        in.mb = rmass[b];
+      }
 
-      pair_contact<Normal, Damping, CH, Rolling>(in, sc, pair_material[ij], tp, layout, h, res);
+      pair_contact<Normal, Damping, CH, Rolling, SHADOW>(in, sc, pair_material[ij], tp, layout, h, res);
 
       for (int k = 0; k < NBOOK; ++k) book_acc[k] += res.book[k];
       // booked dissipation is never negative: a located JKR break whose whole entry is below zero was not resolved
@@ -886,14 +914,15 @@ void PairDustJKR::read_restart(FILE *fp)
   int rec[DustHistoryLayout::NINT] = {0};
   if (comm->me == 0) {
     utils::sfread(FLERR, rec, sizeof(int), 1, fp, nullptr, error);
-    if (rec[0] == DustHistoryLayout::MAGIC)
+    if (rec[0] == DustHistoryLayout::MAGIC || rec[0] == DustHistoryLayout::MAGIC_V1)
       utils::sfread(FLERR, rec + 1, sizeof(int), DustHistoryLayout::NINT - 1, fp, nullptr, error);
     else
       fseek(fp, -(long) sizeof(int), SEEK_CUR);
   }
   MPI_Bcast(rec, DustHistoryLayout::NINT, MPI_INT, 0, world);
   int ev[2] = {0, EVENTS_LOCATED};
-  if (comm->me == 0 && rec[0] == DustHistoryLayout::MAGIC) {
+  const bool has_record = (rec[0] == DustHistoryLayout::MAGIC || rec[0] == DustHistoryLayout::MAGIC_V1);
+  if (comm->me == 0 && has_record) {
     utils::sfread(FLERR, ev, sizeof(int), 1, fp, nullptr, error);
     if (ev[0] == EVENTS_MAGIC) utils::sfread(FLERR, ev + 1, sizeof(int), 1, fp, nullptr, error);
     else {
@@ -904,7 +933,18 @@ void PairDustJKR::read_restart(FILE *fp)
   MPI_Bcast(ev, 2, MPI_INT, 0, world);
   events_mode = ev[1];
   restart_layout_rec.clear();
-  if (rec[0] == DustHistoryLayout::MAGIC) restart_layout_rec.assign(rec, rec + DustHistoryLayout::NINT);
+  if (has_record) restart_layout_rec.assign(rec, rec + DustHistoryLayout::NINT);
+  restart_read = true;
+}
+
+/* The per-atom history of the restart file read can be this layout's only if the file says so: files of earlier
+   versions (no layout record, or one before the shadow slot) have record sizes that other layouts have now (e.g.
+   pointers and twist then, pointers and shadow now), so with a tangential channel they are never read. */
+bool PairDustJKR::history_file_readable() const
+{
+  if (!restart_read) return true;
+  if (restart_layout_rec.size() != (size_t) DustHistoryLayout::NINT) return false;
+  return restart_layout_rec[0] == DustHistoryLayout::MAGIC || channels == 0;
 }
 
 /* ----------------------------------------------------------------------

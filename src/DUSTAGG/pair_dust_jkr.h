@@ -26,8 +26,17 @@ PairStyle(dust/jkr,PairDustJKR);
 namespace LAMMPS_NS {
 
 struct DustHistoryLayout;    // fix_neigh_history_dust.h
+// what the history fix (fix_neigh_history_dust.h) asks pair dust/jkr about the restart file read: can its per-atom
+// history be this layout's?
+class DustHistoryFileReader {
+ public:
+  virtual bool history_file_readable() const = 0;
 
-class PairDustJKR : public Pair {
+ protected:
+  ~DustHistoryFileReader() = default;
+};
+
+class PairDustJKR : public Pair, public DustHistoryFileReader {
  public:
   // the laws are indices into the registry (dust_core_registry.h); the defaults are its first entries
   enum NormalLaw { NORMAL_JKR = 0, NORMAL_DMT = 1 };
@@ -66,6 +75,9 @@ class PairDustJKR : public Pair {
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
   const double *tangential_energy() const { return eng_tangential; }
+  // the live contacts' share of the modified energy in their tangential springs at the end of a step, this rank's
+  // (collective: it sends the last forces to the ghost atoms; 0 without shadow bookings; pair_dust_jkr_shadow.cpp)
+  double live_shadow();
   // for the wall fix, which uses the same laws, channels and materials
   int normal() const { return normal_law; }
   int damping() const { return damping_law; }
@@ -127,6 +139,7 @@ class PairDustJKR : public Pair {
   int size_history_created;    // dnum of the history fix this pair created
   class FixNeighHistory *fix_history;
   class FixDustBook *fix_book;
+  class FixDustLastForce *fix_last_force;    // the last step's forces (shadow bookings; CPU, tangential channels)
 
  protected:
   int normal_law, damping_law, rolling_law;
@@ -143,6 +156,8 @@ class PairDustJKR : public Pair {
   void update_rotations();
   int restart_mismatch = RESTART_MISMATCH_ERROR;
   std::vector<int> restart_layout_rec;    // the history layout record of the restart file read (empty: none)
+  bool restart_read = false;              // this pair was made by read_restart
+  bool history_file_readable() const override;
   double eng_tangential[3];     // this rank's U_r, U_s, U_t of the last energy step
   std::vector<DustAgg::Material> type_material;       // per atom type, run units
   std::vector<DustAgg::ContactMaterial> pair_material;  // per type pair (ntypes+1)^2, mixed
@@ -188,6 +203,7 @@ class PairDustJKR : public Pair {
   DustAgg::ContactMaterial &cmat(int i, int j) { return pair_material[i * ntypes_plus1 + j]; }
   template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NEWTON_PAIR> void eval();
   template <class Normal, class Damping, class Rolling, int CH> void dispatch_ev();
+  template <class Normal, class Rolling, int CH> double live_shadow_of();
   template <class Normal, class Damping, class Rolling> void dispatch_channels();
   void layout_history();
   void check_history_restart();
