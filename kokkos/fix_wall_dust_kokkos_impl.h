@@ -205,7 +205,7 @@ void FixWallDustKokkos<DeviceType>::launch()
     }
     s.glue = wl.glue;
   }
-  fu.layout = WallLayout{off_damp, off_ptr, off_anchor, off_twist, hw, off_shadow};
+  fu.layout = WallLayout{off_damp, off_ptr, off_anchor, off_twist, hw};
   fu.nwall = nwall;
   fu.ntp1 = atom->ntypes + 1;
   fu.groupbit = groupbit;

@@ -389,7 +389,7 @@ TEST(PointerLammpsTest, ChannelsOffAreAbsent)
     L.cmd("set atom 1 omega 1e7 0 0");
     const auto s = series(L, "v_t1x", 500);
     for (double m : s) EXPECT_EQ(m, 0.0);
-    EXPECT_EQ(history_size(L), 9);    // flag, event force, pointers (6), shadow
+    EXPECT_EQ(history_size(L), 8);    // flag, event force, pointers (6)
     EXPECT_EQ(L.equal("c_e[12]"), 0.0);
   }
   {    // rolling no: pure rolling leaves only round-off torques (the sliding channel sees zeta ~ 1e-17 r)
@@ -398,7 +398,7 @@ TEST(PointerLammpsTest, ChannelsOffAreAbsent)
     L.cmds({"set atom 1 omega 0 0 1e7", "set atom 2 omega 0 0 -1e7"});
     const auto s = series(L, "v_t1z", 500);
     for (double m : s) EXPECT_LT(std::fabs(m), 1e-9 * t.tp.k_r * t.sc.R * t.tp.xi_crit);
-    EXPECT_EQ(history_size(L), 10);    // flag, event force, pointers (6), twist, shadow
+    EXPECT_EQ(history_size(L), 9);    // flag, event force, pointers (6), twist
   }
   {    // all off: no pointer or twist history at all
     Lmp L;

@@ -64,8 +64,8 @@ TEST(RegistryLammpsTest, EveryLawRunsInPairAndWall)
         L.cmd("run 400 post no");
         int dim;
         const int hsize = *(int *) L.lmp->force->pair->extract("size_history", dim);
-        // flag, the laws' blocks, pointers n_a, n_b (6), twist angle (1), shadow (1): all channels are on
-        EXPECT_EQ(hsize, 1 + normal_laws[n].history + damping_laws[d].history + rolling_laws[rl].history + 6 + 1 + 1);
+        // flag, the laws' blocks, pointers n_a, n_b (6), twist angle (1): all channels are on
+        EXPECT_EQ(hsize, 1 + normal_laws[n].history + damping_laws[d].history + rolling_laws[rl].history + 6 + 1);
         EXPECT_DOUBLE_EQ(L.equal("c_agg[4]"), 1.0);    // the pair contact held: mean coordination 2 N_c/N = 1
         EXPECT_DOUBLE_EQ(L.equal("f_w[1][4]"), 2.0);   // both atoms on the wall
         const double e_damp = L.equal("c_e[5]");

@@ -5,9 +5,6 @@
 // 'pair_modify restart_mismatch discard' accepts the loss explicitly.
 #include "lammps_helpers.h"
 
-#include <fstream>
-#include <sstream>
-
 using namespace DustTest;
 
 namespace {
@@ -56,7 +53,7 @@ const std::string normal_only = "dust/jkr rolling no sliding no twisting no";
 const std::string layout_error = "the damping or channel keywords changed the contact history layout";
 }    // namespace
 
-// written normal-only (2 doubles per contact); read with the default channels (10) or with damping added (6): the
+// written normal-only (2 doubles per contact); read with the default channels (9) or with damping added (6): the
 // same error as a changed pair_style without a restart, also after 'pair_style none'
 TEST(RestartLammpsTest, ChangedHistoryLayoutIsAnError)
 {
@@ -76,7 +73,7 @@ TEST(RestartLammpsTest, ChangedHistoryLayoutIsAnError)
 }
 
 // the per-atom wall history follows the same keywords: two monomers resting on a wall (no pair contact), written
-// normal-only (2 doubles per wall: flag, event force), read with the default channels (10)
+// normal-only (2 doubles per wall: flag, event force), read with the default channels (9)
 TEST(RestartLammpsTest, ChangedWallHistoryLayoutIsAnError)
 {
   const std::string file = scratch("wall_normal_only.restart");
@@ -92,7 +89,7 @@ TEST(RestartLammpsTest, ChangedWallHistoryLayoutIsAnError)
   const std::string wall = "fix w all wall/dust wall zlo " + num(-ice.r + 1e-9);
   expect_error(resume(file, {"pair_style dust/jkr", "fix q all dust/orient", wall, "run 0 post no"}),
                "the restart file's wall history has 2 doubles per wall, the pair style's damping and channel "
-               "keywords now need 10");    // flag + event force, + pointer, anchor, twist, shadow
+               "keywords now need 9");    // flag + event force, + pointer, anchor, twist
   Lmp L;
   L.cmds(resume(file, {"pair_style dust/jkr", "pair_modify restart_mismatch discard", "fix q all dust/orient", wall,
                        "run 0 post no"}));
@@ -113,40 +110,6 @@ TEST(RestartLammpsTest, SameKeywordsContinue)
   L.cmds(resume(file, {"pair_style " + normal_only, "fix q all dust/orient", "run 1000 post no"}));
   EXPECT_EQ(L.equal("x[2]-x[1]"), x_ref);
   EXPECT_LT(x_ref, 2.0 * ice.r + ice.scales().delta_c);    // still bound
-}
-
-// a file of the version before the shadow slot (its layout record's magic "DDHL"): its record sizes are those of other
-// layouts now (pointers and twist then, pointers and shadow now: 9), so with a tangential channel its history is never
-// read.  Made here from a file of this version with the magic of the record changed back: the same sizes would fit.
-TEST(RestartLammpsTest, EarlierVersionHistoryIsNotRead)
-{
-  const std::string file = write_bound_pair("with_shadow.restart", "dust/jkr");
-  std::string bytes;
-  {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    bytes = ss.str();
-  }
-  const size_t at = bytes.find("DDH2");
-  ASSERT_NE(at, std::string::npos) << "no layout record of this version in the file";
-  EXPECT_EQ(bytes.find("DDH2", at + 1), std::string::npos);
-  bytes.replace(at, 4, "DDHL");
-  const std::string old = scratch("with_shadow_v1.restart");
-  {
-    std::ofstream out(old, std::ios::binary);
-    out << bytes;
-  }
-  {    // the file as written reads (the same keywords)
-    Lmp L;
-    L.cmds(resume(file, {"fix q all dust/orient", "run 0 post no"}));
-    EXPECT_LT(L.equal("x[2]-x[1]"), 2.0 * ice.r);
-  }
-  expect_error(resume(old, {"fix q all dust/orient", "run 0 post no"}), layout_error);
-  expect_error(resume(old, {"fix q all dust/orient", "run 0 post no"}), "an earlier version, without the shadow slot");
-  Lmp L;
-  L.cmds(resume(old, {"pair_modify restart_mismatch discard", "fix q all dust/orient", "run 10 post no"}));
-  EXPECT_TRUE(std::isfinite(L.equal("c_e[6]")));
 }
 
 // pair_modify restart_mismatch discard: the history is dropped with a warning; the contact re-forms as a new one

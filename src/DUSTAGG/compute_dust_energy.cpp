@@ -99,8 +99,10 @@ void ComputeDustEnergy::compute_vector()
   // (the Kokkos styles book no shadow and keep the closure of E: element 14 stays 0)
   send[5] = 0.0;
   if (!pair->kokkosable) {
-    send[5] = pair->live_shadow() - h * h / 24.0 * force->ftm2v * force->ftm2v * force->mvv2e * atoms;
-    for (auto *w : walls) send[5] += w->live_shadow();
+    // (the contacts created on the last step book their Phi on the next one: their estimate stands in for it)
+    send[5] = pair->live_shadow() - pair->shadow_pending -
+        h * h / 24.0 * force->ftm2v * force->ftm2v * force->mvv2e * atoms;
+    for (auto *w : walls) send[5] += w->live_shadow() - w->shadow_pending;
   }
   MPI_Allreduce(send, recv, 6, MPI_DOUBLE, MPI_SUM, world);
   double book[PairDustJKR::NBOOK];

@@ -50,11 +50,12 @@ template <class N> struct EventScheme<EventsStep<N>> {
   static constexpr bool break_entry_signed = false;
 };
 
-// contact-flag codes (absolute value of h[0]; the sign is the tag order)
+// contact-flag codes (absolute value of h[0]; the sign is the tag order); OPEN: a live contact whose shadow chain is
+// open (the event slot holds the chained self part of its Phi, dust_core_shadow.h; the CPU kernels with SHADOW)
 namespace EventFlag {
-  constexpr double CONTACT = 1.0, CREATED = 2.0, BROKEN = 4.0;
+  constexpr double CONTACT = 1.0, OPEN = 1.25, CREATED = 2.0, BROKEN = 4.0;
 }
-// a live contact: 1 or 2 + theta (a zero row and a row broken on the last step are none)
+// a live contact: 1, 1.25 or 2 + theta (a zero row and a row broken on the last step are none)
 DUST_INLINE bool flag_is_contact(double h0)
 {
   const double a = fabs(h0);

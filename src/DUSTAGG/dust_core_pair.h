@@ -31,20 +31,18 @@ namespace DustAgg {
    ====================================================================== */
 
 struct ContactLayout {    // offsets of the history blocks
-  int damp, ptr, twist, shadow, size;
+  int damp, ptr, twist, size;
 };
 
 /* The layout of a damping law's block (its doubles, dust_core_registry.h) and the channel bits: [flag | event force
-   | damping | pointers n_a^b, n_b^b (6, rolling or sliding) | twist angle (1) | shadow (1, any tangential channel:
-   the chained self part of Phi, dust_core_shadow.h)]; a disabled channel has no block.
+   | damping | pointers n_a^b, n_b^b (6, rolling or sliding) | twist angle (1)]; a disabled channel has no block.
    pair dust/jkr sizes its history fix with it at run time; the kernels take it as a compile-time constant of their
    law and channel template, so that a device kernel keeps the row in registers. */
 DUST_INLINE constexpr ContactLayout contact_layout(int damping_doubles, int channels)
 {
   const int damp = EVENT_SLOT + 1, ptr = damp + damping_doubles;
   const int twist = ptr + ((channels & (CH_ROLL | CH_SLIDE)) ? 6 : 0);
-  const int shadow = twist + ((channels & CH_TWIST) ? 1 : 0);
-  return ContactLayout{damp, ptr, twist, shadow, shadow + (channels ? 1 : 0)};
+  return ContactLayout{damp, ptr, twist, twist + ((channels & CH_TWIST) ? 1 : 0)};
 }
 
 struct PairContactInput {
@@ -75,6 +73,8 @@ struct PairContactResult {
   double u_tan[3];           // U_r, U_s, U_t
   double book[Book::N];      // energy booked by this evaluation (weighted)
   double break_total;        // a break's whole entry (break_total_entry); < 0: not resolved by the step; 0: none
+  double pending;            // [shadow] a contact created here: the estimate of its Phi, booked on the next step
+                             // (weighted; compute dust/energy holds it until then)
 };
 
 // after a pointer correction: re-evaluate the pointer forces (into o) and return the energy to book
@@ -129,6 +129,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
   for (int k = 0; k < Book::N; ++k) out.book[k] = 0.0;
   out.u_normal = 0.0;
   out.break_total = 0.0;
+  out.pending = 0.0;
   out.touch = false;
 
   const double *dx = in.dx, *vr = in.vij;
@@ -160,7 +161,10 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
   }
   const bool had = (h[0] != 0.0);
   if (!had && rsq >= radsum * radsum) return;    // no contact, none to be made
+  // [shadow] created on the last step (its Phi is booked on this one), or a chain open (the event slot holds s S)
   const bool was_created = SH && had && flag_is_created(h[0]);
+  const bool open = SH && had && fabs(h[0]) == EventFlag::OPEN;
+  const double S_open = open ? s * h[EVENT_SLOT] : 0.0;
   const double r = sqrt(rsq);
   const double delta = radsum - r;
   const double inv_r = 1.0 / r;
@@ -234,15 +238,15 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
         if (in.history_update) U -= 0.5 * dt * (dot3(ot.M1, in.wa) + dot3(ot.M2, in.wb));
       }
       out.book[Book::BREAK] += w * U;
-      if (SH && in.history_update) {
-        // the contact's share of Phi leaves with it: the last state rebuilt, or the self part chained by a run
+      if (SH && in.history_update && !was_created) {
+        // the contact's share of Phi leaves with it: the last state rebuilt, or the self part chained by a run (a
+        // contact created on the last step has booked none yet: nothing)
         double n1[3] = {0.0, 0.0, 0.0}, n2[3] = {0.0, 0.0, 0.0};
         if (POINTERS) load_pointers(&h[L.ptr], s, in.Ra, in.Rb, n1, n2);
         ShadowOwn own;
         const ShadowPart P = shadow_phi_before<CH, Rolling>(in, sc.R, tp, n1, n2, F_last,
                                                             (CH & CH_TWIST) ? s * h[L.twist] : 0.0, own);
-        const double S = s * h[L.shadow];
-        out.book[Book::BREAK] += w * ((S != 0.0 ? S : P.self) + P.cross);
+        out.book[Book::BREAK] += w * ((open ? S_open : P.self) + P.cross);
       }
     }
     if (in.history_update) out.break_total = break_total_entry<Normal>(out.book[Book::BREAK], late);
@@ -259,6 +263,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
   // [events] the elastic force applied on this step: located creation (its fraction theta in the flag for one step)
   double fel = ns.force;
   double flag = s;
+  double f_created = 0.0;    // [shadow] created on the last step: the elastic force it applied there
   if (LOCATED && !had && in.history_update) {
     // the creation force of the step (dust_core_events.h: shadow energy), kept in the row for one step
     const double p[3] = {dx[0] - dt * vr[0], dx[1] - dt * vr[1], dx[2] - dt * vr[2]};
@@ -267,6 +272,8 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
                                            dt, theta, shadow);
     out.book[Book::CREATE] += w * shadow;    // E - H~ of the creation sample (creation_shadow_offset)
     flag = s * (EventFlag::CREATED + theta);
+  } else if (SH && !had && in.history_update) {
+    flag = s * EventFlag::CREATED;    // [shadow] events step: the next step books the creation's Phi
   } else if (had && flag_is_created(h[0])) {
     if (in.history_update) {
       // created on the last step: the late work of its located impulse (creation_late_work), then an ordinary contact
@@ -274,6 +281,10 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
         const double p[3] = {dx[0] - dt * vr[0], dx[1] - dt * vr[1], dx[2] - dt * vr[2]};
         const double F_last = Normal::evaluate(radsum - sqrt(dot3(p, p)), sc).force;
         out.book[Book::CREATE] -= w * creation_late_work(s * h[EVENT_SLOT], F_last, dot3(vr, dx) * inv_r, dt);
+        f_created = s * h[EVENT_SLOT];
+      } else if (SH) {
+        const double p[3] = {dx[0] - dt * vr[0], dx[1] - dt * vr[1], dx[2] - dt * vr[2]};
+        f_created = Normal::evaluate(radsum - sqrt(dot3(p, p)), sc).force;
       }
       h[0] = s;
     } else if (LOCATED) {
@@ -291,16 +302,15 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
     }
     if (CH & CH_TWIST) h[L.twist] = 0.0;
     if (SH && in.history_update) {
-      // the new contact's share of Phi appears: booked at the estimate of state n+1, its self part kept in the row
-      // for the next step (which closes it, or chains it through a run of corrections)
+      // the new contact's Phi is booked on the next step, from this state rebuilt exactly; until then its
+      // estimate (the full-step velocities from the last forces) stands in for it in compute dust/energy
       double n1[3] = {0.0, 0.0, 0.0}, n2[3] = {0.0, 0.0, 0.0};
       if (POINTERS) load_pointers(&h[L.ptr], s, in.Ra, in.Rb, n1, n2);
       double vf[3], waf[3], wbf[3];
       shadow_full_velocities(in, +1.0, vr, vf, waf, wbf);
       const double Z[3] = {0.0, 0.0, 0.0};
       const ShadowPart P = shadow_phi<CH, Rolling>(in, sc.R, tp, dx, vf, n1, n2, waf, wbf, 0.0, fel, Z, Z, Z);
-      out.book[Book::CREATE] -= w * (P.self + P.cross);
-      h[L.shadow] = s * P.self;
+      out.pending = w * (P.self + P.cross);
     }
   }
   out.touch = true;
@@ -387,37 +397,42 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
           }
           if (SH && corrected) {
             // the jump of Phi over the corrected step: state n rebuilt with the trial pointers, the estimate of
-            // state n+1 with the corrected ones, G of this step; the self part chained through a run
+            // state n+1 with the corrected ones, G of this step; the self part chained through a run (kept in the
+            // event slot, the flag OPEN); a contact created on the last step books its appearance at n first
             double t1[3], t2[3];
             load_pointers(&h[L.ptr], s, in.Ra, in.Rb, t1, t2);
             const double pht = (CH & CH_TWIST) ? s * h[L.twist] : 0.0;
             ShadowOwn own;
-            const ShadowPart Pk = shadow_phi_before<CH, Rolling>(in, sc.R, tp, t1, t2, fn, pht, own);
+            const ShadowPart Pk = shadow_phi_before<CH, Rolling>(in, sc.R, tp, t1, t2, was_created ? f_created : fn,
+                                                                 pht, own);
             double vf[3], waf[3], wbf[3];
             shadow_full_velocities(in, +1.0, vr, vf, waf, wbf);
             const ShadowPart P1 = shadow_phi<CH, Rolling>(in, sc.R, tp, dx, vf, n1, n2, waf, wbf, pht + dphi, fn,
                                                           own.C, own.Ma, own.Mb);
-            const double S = s * h[L.shadow];
+            if (was_created) out.book[Book::CREATE] -= w * (Pk.self + Pk.cross);
             out.book[over_s ? Book::SLIDE : Book::ROLL] +=
-                w * ((S != 0.0 ? S : Pk.self) + Pk.cross - P1.self - P1.cross);
-            h[L.shadow] = s * P1.self;
+                w * ((open ? S_open : Pk.self) + Pk.cross - P1.self - P1.cross);
+            h[EVENT_SLOT] = s * P1.self;
+            h[0] = s * EventFlag::OPEN;
             jump_booked = true;
           }
           if (corrected) store_pointers(&h[L.ptr], s, in.Ra, in.Rb, n1, n2);
         }
       }
     }
-    if (SH && in.history_update && had && !jump_booked && h[L.shadow] != 0.0) {
-      // the first step after a creation or a run of corrections: its estimate of the self part at state n
-      // against the state rebuilt exactly
+    if (SH && in.history_update && (was_created || open) && !jump_booked) {
+      // the step after a creation: the new contact's share of Phi at its first state, rebuilt exactly; the first
+      // step after a run of corrections: the kept estimate of the self part against the state rebuilt exactly
       double t1[3] = {0.0, 0.0, 0.0}, t2[3] = {0.0, 0.0, 0.0};
       if (POINTERS) load_pointers(&h[L.ptr], s, in.Ra, in.Rb, t1, t2);
       ShadowOwn own;
-      const ShadowPart Pk = shadow_phi_before<CH, Rolling>(in, sc.R, tp, t1, t2, fn,
+      const ShadowPart Pk = shadow_phi_before<CH, Rolling>(in, sc.R, tp, t1, t2, was_created ? f_created : fn,
                                                            (CH & CH_TWIST) ? s * h[L.twist] : 0.0, own);
-      const int entry = was_created ? Book::CREATE : ((CH & CH_SLIDE) ? Book::SLIDE : Book::ROLL);
-      out.book[entry] += w * (s * h[L.shadow] - Pk.self);
-      h[L.shadow] = 0.0;
+      if (was_created) out.book[Book::CREATE] -= w * (Pk.self + Pk.cross);
+      if (open) {
+        out.book[(CH & CH_SLIDE) ? Book::SLIDE : Book::ROLL] += w * (S_open - Pk.self);
+        h[0] = s * EventFlag::CONTACT;
+      }
     }
     if (CH & CH_TWIST) {
       double phi = s * h[L.twist];

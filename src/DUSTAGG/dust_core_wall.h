@@ -26,12 +26,10 @@ namespace DustAgg {
    As pair_contact with the wall forms: R_w = r, infinite wall mass, the wall pointer is nw, sliding is measured
    from an anchor on the wall (stored relative to the wall point P, so it co-moves).  A glued contact never breaks;
    beyond its limit the normal force continues linearly with the equilibrium stiffness (6/5) E* a0.
-   History h (per atom and wall, not sign-tagged): flag | event force | damping 4 | pointer n1 (3) | anchor (3) | twist
-   | shadow (with any tangential channel: the chained self part of the contact's Phi, dust_core_shadow.h).
+   History h (per atom and wall, not sign-tagged): flag | event force | damping 4 | pointer n1 (3) | anchor (3) | twist.
    ====================================================================== */
 struct WallLayout {
   int damp, ptr, anchor, twist, size;
-  int shadow = 0;    // the shadow slot (with a tangential channel size - 1; read by the SHADOW kernels only)
 };
 
 /* The position a wall contact sees: x unwrapped along the wall plane only, x + (sh - (sh.nw) nw) with sh the
@@ -66,6 +64,7 @@ struct WallContactResult {
   double u_normal, u_tan[3];
   double book[Book::N];
   double break_total;    // a break's whole entry (break_total_entry); < 0: not resolved by the step; 0: none
+  double pending;        // [shadow] a contact created here: the estimate of its Phi, booked on the next step
 };
 
 template <class Normal>
@@ -216,6 +215,7 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
   for (int k = 0; k < Book::N; ++k) out.book[k] = 0.0;
   out.u_normal = 0.0;
   out.break_total = 0.0;
+  out.pending = 0.0;
   out.touch = false;
   const double *nw = in.nw, *P = in.P, *x = in.x;
   const double r = in.r, dt = in.dt, inv_m = in.inv_m;
@@ -240,7 +240,10 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
   }
   const bool had = (h[0] != 0.0);
   if (!had && delta < 0.0) return;
+  // [shadow] as pair_contact: created on the last step, or a chain open (the event slot holds S)
   const bool was_created = SH && had && flag_is_created(h[0]);
+  const bool open = SH && had && h[0] == EventFlag::OPEN;
+  const double S_open = open ? h[EVENT_SLOT] : 0.0;
   const double u = dot3(in.vr, nw);    // separation speed from the wall
   const bool beyond = !Normal::keeps_contact(delta, sc);
 
@@ -302,14 +305,14 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
         if (in.history_update) U -= 0.5 * dt * dot3(ot.M1, in.w);
       }
       out.book[Book::BREAK] += U;
-      if (SH && in.history_update) {
+      if (SH && in.history_update && !was_created) {
         // [shadow] the contact's share of Phi leaves with it (as pair_contact)
         double n1[3], anchor[3];
         wall_row_pointer<CH>(in, L, h, n1, anchor);
         ShadowOwn own;
         const ShadowPart Pn = wall_shadow_phi_before<CH, Rolling>(in, tp, n1, anchor, F_last,
                                                                   (CH & CH_TWIST) ? h[L.twist] : 0.0, own);
-        out.book[Book::BREAK] += (h[L.shadow] != 0.0 ? h[L.shadow] : Pn.self) + Pn.cross;
+        out.book[Book::BREAK] += (open ? S_open : Pn.self) + Pn.cross;
       }
     }
     if (in.history_update) out.break_total = break_total_entry<Normal>(out.book[Book::BREAK], late);
@@ -323,16 +326,22 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
   // [events] the elastic force applied on this step, as pair_contact
   double fel = ns.force;
   double flag = EventFlag::CONTACT;
+  double f_created = 0.0;    // [shadow] created on the last step: the elastic force it applied there
   if (LOCATED && !had && in.history_update) {
     double theta, shadow;
     fel = located_creation_elastic<Normal, Damping>(delta + dt * u, delta, ns, u, sc, inv_m, dt, theta, shadow);
     out.book[Book::CREATE] += shadow;
     flag = EventFlag::CREATED + theta;
+  } else if (SH && !had && in.history_update) {
+    flag = EventFlag::CREATED;    // [shadow] events step: the next step books the creation's Phi
   } else if (had && flag_is_created(h[0])) {
     if (in.history_update) {
       if (LOCATED) {    // the late work of the located impulse (as pair_contact)
         const double F_last = Normal::evaluate(delta + dt * u, sc).force;
         out.book[Book::CREATE] -= creation_late_work(h[EVENT_SLOT], F_last, u, dt);
+        f_created = h[EVENT_SLOT];
+      } else if (SH) {
+        f_created = wall_normal<Normal>(delta + dt * u, sc, !Normal::keeps_contact(delta + dt * u, sc)).force;
       }
       h[0] = EventFlag::CONTACT;
     } else if (LOCATED) {
@@ -352,15 +361,14 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
     }
     if (CH & CH_TWIST) h[L.twist] = 0.0;
     if (SH && in.history_update) {
-      // [shadow] the new contact's share of Phi, at the estimate of state n+1; its self part kept (as pair_contact)
+      // [shadow] the estimate of the new contact's Phi until the next step books it (as pair_contact)
       double n1[3], anchor[3], vf[3], wf[3];
       wall_row_pointer<CH>(in, L, h, n1, anchor);
       wall_shadow_velocities(in, +1.0, vf, wf);
       const double Z[3] = {0.0, 0.0, 0.0};
       ShadowOwn own;
       const ShadowPart Pc = wall_shadow_phi<CH, Rolling>(in, tp, x, vf, wf, n1, anchor, 0.0, fel, Z, Z, own);
-      out.book[Book::CREATE] -= Pc.self + Pc.cross;
-      h[L.shadow] = Pc.self;
+      out.pending = Pc.self + Pc.cross;
     }
   }
   out.touch = true;
@@ -430,13 +438,16 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
           // [shadow] the jump of Phi over the corrected step (as pair_contact)
           const double pht = (CH & CH_TWIST) ? h[L.twist] : 0.0;
           ShadowOwn own, own1;
-          const ShadowPart Pk = wall_shadow_phi_before<CH, Rolling>(in, tp, n1t, at, fn, pht, own);
+          const ShadowPart Pk = wall_shadow_phi_before<CH, Rolling>(in, tp, n1t, at, was_created ? f_created : fn, pht,
+                                                                    own);
           double vf[3], wf[3];
           wall_shadow_velocities(in, +1.0, vf, wf);
           const ShadowPart P1 = wall_shadow_phi<CH, Rolling>(in, tp, x, vf, wf, n1, anchor, pht + dphi, fn, own.C,
                                                              own.Ma, own1);
-          out.book[first] += (h[L.shadow] != 0.0 ? h[L.shadow] : Pk.self) + Pk.cross - P1.self - P1.cross;
-          h[L.shadow] = P1.self;
+          if (was_created) out.book[Book::CREATE] -= Pk.self + Pk.cross;
+          out.book[first] += (open ? S_open : Pk.self) + Pk.cross - P1.self - P1.cross;
+          h[EVENT_SLOT] = P1.self;
+          h[0] = EventFlag::OPEN;
           jump_booked = true;
         }
         if (corrected) {
@@ -446,15 +457,18 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
         }
       }
     }
-    if (SH && in.history_update && had && !jump_booked && h[L.shadow] != 0.0) {
-      // [shadow] the first step after a creation or a run of corrections (as pair_contact)
+    if (SH && in.history_update && (was_created || open) && !jump_booked) {
+      // [shadow] the step after a creation or after a run of corrections (as pair_contact)
       double n1[3], anchor[3];
       wall_row_pointer<CH>(in, L, h, n1, anchor);
       ShadowOwn own;
-      const ShadowPart Pk = wall_shadow_phi_before<CH, Rolling>(in, tp, n1, anchor, fn,
+      const ShadowPart Pk = wall_shadow_phi_before<CH, Rolling>(in, tp, n1, anchor, was_created ? f_created : fn,
                                                                 (CH & CH_TWIST) ? h[L.twist] : 0.0, own);
-      out.book[was_created ? Book::CREATE : ((CH & CH_SLIDE) ? Book::SLIDE : Book::ROLL)] += h[L.shadow] - Pk.self;
-      h[L.shadow] = 0.0;
+      if (was_created) out.book[Book::CREATE] -= Pk.self + Pk.cross;
+      if (open) {
+        out.book[(CH & CH_SLIDE) ? Book::SLIDE : Book::ROLL] += S_open - Pk.self;
+        h[0] = EventFlag::CONTACT;
+      }
     }
     if (CH & CH_TWIST) {
       double phi = h[L.twist];

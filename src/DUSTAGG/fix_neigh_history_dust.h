@@ -40,8 +40,6 @@ FixStyle(NEIGH_HISTORY_DUST,FixNeighHistoryDust);
 #include "update.h"
 #include "dust_contact_core.h"
 #include "fix_neigh_history.h"
-#include "force.h"
-#include "pair_dust_jkr.h"
 #include "utils.h"
 
 #include <algorithm>
@@ -54,10 +52,8 @@ namespace LAMMPS_NS {
 
 // the history layout of pair dust/jkr and the keywords it follows (a record in the pair's restart section)
 struct DustHistoryLayout {
-  static constexpr int MAGIC = 0x32484444;       // "DDH2": with the shadow slot (any tangential channel)
-  static constexpr int MAGIC_V1 = 0x4c484444;    // "DDHL": the versions before it
-  static constexpr int NINT = 10;                 // magic, size, 3 offsets, damping, normal, 3 channel modes
-  int version = 2;                                // 1: MAGIC_V1
+  static constexpr int MAGIC = 0x4c484444;    // "DDHL"
+  static constexpr int NINT = 10;              // magic, size, 3 offsets, damping, normal, 3 channel modes
   int size = 0, off_damp = 0, off_ptr = 0, off_twist = 0;
   int damping = 0, normal = 0, rolling = 0, sliding = 0, twisting = 0;
   void to_record(int *rec) const
@@ -67,7 +63,6 @@ struct DustHistoryLayout {
   }
   void from_record(const int *rec)
   {
-    version = (rec[0] == MAGIC) ? 2 : 1;
     size = rec[1];
     off_damp = rec[2];
     off_ptr = rec[3];
@@ -91,17 +86,11 @@ struct DustHistoryLayout {
     if (off_damp > 1) s += ", event force";
     if (off_ptr > off_damp) s += ", damping";
     if (off_twist > off_ptr) s += ", pointers";
-    if (version == 1 || damping < 0) {    // (no shadow slot)
-      if (size > off_twist) s += ", twist";
-    } else {
-      if (twisting) s += ", twist";
-      if (rolling || sliding || twisting) s += ", shadow";
-    }
-    if (damping < 0) return s + " (a file of an earlier version)";    // size only (no layout record)
+    if (size > off_twist) s += ", twist";
+    if (damping < 0) return s;    // size only (a file without the layout record)
     const char *damp = (damping < DustAgg::Registry::NDAMPING) ? DustAgg::Registry::damping_laws[damping].name : "?";
     return s + " (damping " + damp + " rolling " + pick(mode, 3, rolling) + " sliding " +
-        pick(mode, 3, sliding) + " twisting " + pick(mode, 3, twisting) +
-        (version == 1 ? "; an earlier version, without the shadow slot)" : ")");
+        pick(mode, 3, sliding) + " twisting " + pick(mode, 3, twisting) + ")";
   }
 };
 
@@ -166,7 +155,7 @@ template <class Base> class DustHistoryRestart : public Base, public DustHistory
   bool atom_lists_current = true;
 
   // the Nth per-atom restart record of atom nlocal, [m, n, (partner, dnum values) x n], fits this fix's dnum?
-  // (sizes 2 + {0,4} + {0,6} + {0,1} + shadow {0,1 with a channel} are all distinct: the size identifies the layout)
+  // (sizes 1 + {0,4} + {0,6} + {0,1} are all distinct, so the size identifies the layout)
   bool record_fits(int nlocal, int nth)
   {
     double **extra = this->atom->extra;
@@ -176,9 +165,7 @@ template <class Base> class DustHistoryRestart : public Base, public DustHistory
     const int n = static_cast<int>(extra[nlocal][m + 1]);
     if (n <= 0) return true;
     if ((len - 2) % n == 0) file_size = (len - 2) / n - 1;
-    // a file whose records may have this size with another layout (an earlier version's) is never read
-    auto *reader = dynamic_cast<DustHistoryFileReader *>(this->force->pair);
-    if (len == (this->dnum + 1) * n + 2 && (!reader || reader->history_file_readable())) return true;
+    if (len == (this->dnum + 1) * n + 2) return true;
     ++nbad_records;
     nbad_contacts += n;
     return false;

@@ -213,8 +213,6 @@ void FixWallDust::layout()
   if (ch & PairDustJKR::CH_SLIDE) n += 3;
   off_twist = n;
   if (ch & PairDustJKR::CH_TWIST) n += 1;
-  off_shadow = n;
-  if (ch) n += 1;    // the shadow slot (dust_core_wall.h)
   hw = n;
 }
 
@@ -477,10 +475,11 @@ template <class Normal, class Damping, class Rolling, int CH, bool SHADOW> void 
   const bool history_update = (update->setupflag == 0);
   if (CH) fix_orient->sync_host();
   double **quat = CH ? fix_orient->quat : nullptr;
-  const WallLayout layout{off_damp, off_ptr, off_anchor, off_twist, hw, off_shadow};
+  const WallLayout layout{off_damp, off_ptr, off_anchor, off_twist, hw};
   const double *flast = SHADOW ? pair->fix_last_force->last : nullptr;    // (local atoms)
   double book_acc[Book::N] = {0, 0, 0, 0, 0, 0, 0};
   double book_work = 0;
+  double pending = 0.0;    // [shadow] this step's new wall contacts, booked on the next step
   WallContactResult res;
   double eng[4] = {0, 0, 0, 0};
   std::fill(forces_all.begin(), forces_all.end(), 0.0);
@@ -534,6 +533,7 @@ template <class Normal, class Damping, class Rolling, int CH, bool SHADOW> void 
       }
       wall_contact<Normal, Damping, CH, Rolling, SHADOW>(in, wt.sc, wt.cm, wt.tp, layout, h, res);
       for (int m = 0; m < Book::N; ++m) book_acc[m] += res.book[m];
+      pending += res.pending;
       // booked dissipation is never negative: a located JKR break whose whole entry is below zero was not resolved
       // by the step (break_total_entry; 0 for events step, whose entry holds its last window's error, and DMT)
       if (res.break_total < 0.0) {
@@ -580,6 +580,7 @@ template <class Normal, class Damping, class Rolling, int CH, bool SHADOW> void 
   for (int m = 0; m < Book::N; ++m) book[m] += book_acc[m];
   book[Book::WALL_WORK] += book_work;
   for (int m = 0; m < 4; ++m) energy[m] = eng[m];
+  if (history_update) shadow_pending = pending;
 }
 
 double FixWallDust::compute_array(int i, int j)
@@ -678,9 +679,7 @@ void FixWallDust::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   // a record of another size was written with other pair_style damping/channel keywords (or walls): skip it
-  // (a file of an earlier version may have this size with another layout: never read with a tangential channel)
-  auto *reader = dynamic_cast<DustHistoryFileReader *>(force->pair);
-  if (static_cast<int>(extra[nlocal][m]) != 1 + nwall * hw || (reader && !reader->history_file_readable())) {
+  if (static_cast<int>(extra[nlocal][m]) != 1 + nwall * hw) {
     restart_bad_records++;
     restart_file_hw = (static_cast<int>(extra[nlocal][m]) - 1) / nwall;
     return;
@@ -727,7 +726,7 @@ template <class Normal, class Rolling, int CH> double FixWallDust::live_shadow_o
   const bool any_periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   if (CH) fix_orient->sync_host();
   double **quat = CH ? fix_orient->quat : nullptr;
-  const WallLayout layout{off_damp, off_ptr, off_anchor, off_twist, hw, off_shadow};
+  const WallLayout layout{off_damp, off_ptr, off_anchor, off_twist, hw};
   double sum = 0.0, xu[3];
   for (int k = 0; k < nwall; ++k) {
     const Wall &wl = walls[k];

@@ -54,6 +54,7 @@ class FixWallDust : public Fix {
   virtual void sync_output() {}
   // the live wall contacts' part of the modified energy's offset H~ - E, this rank's (compute dust/energy)
   double live_shadow();
+  double shadow_pending = 0.0;    // this rank's estimate of the Phi of the wall contacts created on the last step
 
   struct Wall {
     double point0[3];      // a point of the plane at creation
@@ -87,7 +88,7 @@ class FixWallDust : public Fix {
   std::vector<Wall> walls;
   int nwall;
   int hw;                  // history doubles per atom and wall
-  int off_damp, off_ptr, off_anchor, off_twist, off_shadow;
+  int off_damp, off_ptr, off_anchor, off_twist;
   double **whist;          // per atom: nwall * hw
   int restart_bad_records = 0, restart_file_hw = 0;    // restart records of another size (checked in init)
   double dt;

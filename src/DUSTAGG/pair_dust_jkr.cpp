@@ -571,6 +571,7 @@ template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NE
 
   double book_acc[NBOOK] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   double eng_t[3] = {0.0, 0.0, 0.0};
+  double pending = 0.0;    // [shadow] this step's new contacts, booked on the next step
   PairContactInput in;
   in.dt = dt;
   in.history_update = history_update;
@@ -648,6 +649,7 @@ template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NE
       pair_contact<Normal, Damping, CH, Rolling, SHADOW>(in, sc, pair_material[ij], tp, layout, h, res);
 
       for (int k = 0; k < NBOOK; ++k) book_acc[k] += res.book[k];
+      if (SHADOW) pending += res.pending;
       // booked dissipation is never negative: a located JKR break whose whole entry is below zero was not resolved
       // by the step (break_total_entry; 0 for events step, whose entry holds its last window's error, and DMT)
       if (res.break_total < 0.0) unresolved_break(in, sc, res.break_total, tag[a], tag[b]);
@@ -675,6 +677,7 @@ template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NE
   double *book = fix_book->book;
   for (int k = 0; k < NBOOK; ++k) book[k] += book_acc[k];
   for (int k = 0; k < 3; ++k) eng_tangential[k] += eng_t[k];
+  if (history_update) shadow_pending = pending;
 }
 
 /* ----------------------------------------------------------------------
@@ -914,15 +917,14 @@ void PairDustJKR::read_restart(FILE *fp)
   int rec[DustHistoryLayout::NINT] = {0};
   if (comm->me == 0) {
     utils::sfread(FLERR, rec, sizeof(int), 1, fp, nullptr, error);
-    if (rec[0] == DustHistoryLayout::MAGIC || rec[0] == DustHistoryLayout::MAGIC_V1)
+    if (rec[0] == DustHistoryLayout::MAGIC)
       utils::sfread(FLERR, rec + 1, sizeof(int), DustHistoryLayout::NINT - 1, fp, nullptr, error);
     else
       fseek(fp, -(long) sizeof(int), SEEK_CUR);
   }
   MPI_Bcast(rec, DustHistoryLayout::NINT, MPI_INT, 0, world);
   int ev[2] = {0, EVENTS_LOCATED};
-  const bool has_record = (rec[0] == DustHistoryLayout::MAGIC || rec[0] == DustHistoryLayout::MAGIC_V1);
-  if (comm->me == 0 && has_record) {
+  if (comm->me == 0 && rec[0] == DustHistoryLayout::MAGIC) {
     utils::sfread(FLERR, ev, sizeof(int), 1, fp, nullptr, error);
     if (ev[0] == EVENTS_MAGIC) utils::sfread(FLERR, ev + 1, sizeof(int), 1, fp, nullptr, error);
     else {
@@ -933,18 +935,7 @@ void PairDustJKR::read_restart(FILE *fp)
   MPI_Bcast(ev, 2, MPI_INT, 0, world);
   events_mode = ev[1];
   restart_layout_rec.clear();
-  if (has_record) restart_layout_rec.assign(rec, rec + DustHistoryLayout::NINT);
-  restart_read = true;
-}
-
-/* The per-atom history of the restart file read can be this layout's only if the file says so: files of earlier
-   versions (no layout record, or one before the shadow slot) have record sizes that other layouts have now (e.g.
-   pointers and twist then, pointers and shadow now), so with a tangential channel they are never read. */
-bool PairDustJKR::history_file_readable() const
-{
-  if (!restart_read) return true;
-  if (restart_layout_rec.size() != (size_t) DustHistoryLayout::NINT) return false;
-  return restart_layout_rec[0] == DustHistoryLayout::MAGIC || channels == 0;
+  if (rec[0] == DustHistoryLayout::MAGIC) restart_layout_rec.assign(rec, rec + DustHistoryLayout::NINT);
 }
 
 /* ----------------------------------------------------------------------

@@ -26,17 +26,8 @@ PairStyle(dust/jkr,PairDustJKR);
 namespace LAMMPS_NS {
 
 struct DustHistoryLayout;    // fix_neigh_history_dust.h
-// what the history fix (fix_neigh_history_dust.h) asks pair dust/jkr about the restart file read: can its per-atom
-// history be this layout's?
-class DustHistoryFileReader {
- public:
-  virtual bool history_file_readable() const = 0;
 
- protected:
-  ~DustHistoryFileReader() = default;
-};
-
-class PairDustJKR : public Pair, public DustHistoryFileReader {
+class PairDustJKR : public Pair {
  public:
   // the laws are indices into the registry (dust_core_registry.h); the defaults are its first entries
   enum NormalLaw { NORMAL_JKR = 0, NORMAL_DMT = 1 };
@@ -75,9 +66,10 @@ class PairDustJKR : public Pair, public DustHistoryFileReader {
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
   const double *tangential_energy() const { return eng_tangential; }
-  // the live contacts' share of the modified energy in their tangential springs at the end of a step, this rank's
-  // (collective: it sends the last forces to the ghost atoms; 0 without shadow bookings; pair_dust_jkr_shadow.cpp)
+  // the live contacts' part of the modified energy's offset H~ - E at the end of a step, this rank's (collective:
+  // it sends the full-step velocities to the ghost atoms; pair_dust_jkr_shadow.cpp)
   double live_shadow();
+  double shadow_pending = 0.0;    // this rank's estimate of the Phi of the contacts created on the last step
   // for the wall fix, which uses the same laws, channels and materials
   int normal() const { return normal_law; }
   int damping() const { return damping_law; }
@@ -156,8 +148,6 @@ class PairDustJKR : public Pair, public DustHistoryFileReader {
   void update_rotations();
   int restart_mismatch = RESTART_MISMATCH_ERROR;
   std::vector<int> restart_layout_rec;    // the history layout record of the restart file read (empty: none)
-  bool restart_read = false;              // this pair was made by read_restart
-  bool history_file_readable() const override;
   double eng_tangential[3];     // this rank's U_r, U_s, U_t of the last energy step
   std::vector<DustAgg::Material> type_material;       // per atom type, run units
   std::vector<DustAgg::ContactMaterial> pair_material;  // per type pair (ntypes+1)^2, mixed
