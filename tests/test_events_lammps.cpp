@@ -322,6 +322,18 @@ TEST(EventsLammpsTest, TripleCollisionShadowClosure)
     printf("[ events ] triple, closure / dissipated at T_fast/%.2f: %.3e\n", div, c);
     EXPECT_LT(c, 1e-4) << div;
   }
+  // 'shadow no' books the step's works only (as the Kokkos styles): the O(dt^2) jumps stay, and element 14 is 0
+  auto no = triple_scene();
+  for (auto &c : no)
+    if (c.rfind("pair_style dust/jkr", 0) == 0) c += " shadow no";
+  const double c = closure(no, 30.0, 6e-7);
+  printf("[ events ] triple, shadow no, closure / dissipated at T_fast/30: %.3e\n", c);
+  EXPECT_GT(c, 5e-4);    // measured 1.0e-3
+  Lmp L;
+  L.cmds(no);
+  L.cmds({"compute e all dust/energy", "thermo 0", "timestep 1e-10", "run 200 post no"});
+  EXPECT_EQ(L.equal("c_e[14]"), 0.0);
+  EXPECT_EQ(L.lmp->modify->get_fix_by_id("DUST_LAST_FORCE"), nullptr);    // no store of the last forces
 }
 
 // The lasting closure of one sliding contact: two silicate monomers at 5 m/s, offset 0.6 (2 r) across, collide,

@@ -3,7 +3,8 @@
 // The Kokkos styles (issue 5) against the CPU styles: pair dust/jkr/kk, fix dust/orient/kk and fix wall/dust/kk
 // must reproduce pair dust/jkr, fix dust/orient and fix wall/dust per step (forces, torques, positions, velocities,
 // angular velocities, quaternions), every energy channel, and the energy closure; restart files go both ways;
-// under MPI (2 ranks, test kokkos_np2) atoms migrate with their history and orientations.
+// under MPI (2 ranks, test kokkos_np2) atoms migrate with their history and orientations.  The Kokkos styles do not
+// book the shadow terms of the tangential channels: the CPU styles run with 'shadow no' here.
 // Runs only when the plugin was built with DUSTAGG_KOKKOS against a LAMMPS with KOKKOS; otherwise skipped.
 #include "lammps_helpers.h"
 
@@ -138,7 +139,7 @@ void compare(const char *what, const Trace &cpu, const Trace &kk, double energy_
 std::vector<std::string> two_monomers(const std::string &newton)
 {
   const double dt = ice.period() / 100.0;
-  auto l = two_monomer_setup(ice.r, ice.rho, 0.02 * ice.r, 0.5 * ice.v_stick(), dt, "dust/jkr", "ice_wada2007", newton);
+  auto l = two_monomer_setup(ice.r, ice.rho, 0.02 * ice.r, 0.5 * ice.v_stick(), dt, "dust/jkr shadow no", "ice_wada2007", newton);
   l.insert(l.end(), {"velocity a set " + num(0.25 * ice.v_stick()) + " 3.0 1.0 units box",
                      "set atom 1 omega 4e7 -3e7 2e7", "set atom 2 omega -1e7 2e7 0"});
   return l;
@@ -148,7 +149,7 @@ std::vector<std::string> two_monomers(const std::string &newton)
 std::vector<std::string> rolling(const std::string &newton)
 {
   const double dt = ice.period() / 100.0;
-  auto l = two_monomer_setup(ice.r, ice.rho, -ice.scales().delta0, 0.0, dt, "dust/jkr", "ice_wada2007", newton);
+  auto l = two_monomer_setup(ice.r, ice.rho, -ice.scales().delta0, 0.0, dt, "dust/jkr shadow no", "ice_wada2007", newton);
   l.insert(l.end(), {"set atom 1 omega 0 0 3e7", "set atom 2 omega 0 0 -3e7"});
   return l;
 }
@@ -174,7 +175,7 @@ std::vector<std::string> clusters(int n, const std::string &newton, const std::s
         "set type 1 diameter " + num(2.0 * ice.r), "set type 1 density " + num(ice.rho),
         "velocity g1 set " + num(v + drift) + " " + num(0.3 * v) + " 0 units box",
         "velocity g2 set " + num(-v + drift) + " 0 " + num(0.2 * v) + " units box",
-        std::string("set group g1 omega 0 0 3e6"), std::string("pair_style dust/jkr"),
+        std::string("set group g1 omega 0 0 3e6"), std::string("pair_style dust/jkr shadow no"),
         "pair_coeff * * " + potentials() + " ice_wada2007", std::string("neighbor 2e-8 bin"),
         std::string("neigh_modify delay 0 every 1 check yes"), std::string("fix nve all nve/sphere"),
         std::string("fix q all dust/orient"), "timestep " + num(ice.period() / 100.0),
@@ -197,7 +198,7 @@ std::vector<std::string> wall_scene()
   for (const std::string &c :
        {"set type 1 diameter " + num(2.0 * ice.r), "set type 1 density " + num(ice.rho),
         "velocity all set " + num(-1.5 * ice.v_stick()) + " 2.0 0.5 units box", std::string("set group all omega 2e6 0 1e6"),
-        std::string("pair_style dust/jkr"), "pair_coeff * * " + potentials() + " ice_wada2007",
+        std::string("pair_style dust/jkr shadow no"), "pair_coeff * * " + potentials() + " ice_wada2007",
         std::string("neighbor 2e-8 bin"), std::string("neigh_modify delay 0 every 1 check yes"),
         std::string("fix nve all nve/sphere"), std::string("fix q all dust/orient"),
         WALL_FIX + num(-4.0 * a), "timestep " + num(ice.period() / 100.0),
@@ -275,20 +276,20 @@ KOKKOS_TEST(ChecksAsDeviceReductions)
   // setup of a run, during one (3000 m/s head-on, nancheck every), and two atoms at one position
   {
     Lmp L(MPI_COMM_WORLD, false, KK);
-    L.cmds(two_monomer_setup(ice.r, ice.rho, -1.2 * ice.r, 0.0, 1e-11, "dust/jkr", "ice_wada2007", "off"));
+    L.cmds(two_monomer_setup(ice.r, ice.rho, -1.2 * ice.r, 0.0, 1e-11, "dust/jkr shadow no", "ice_wada2007", "off"));
     const std::string msg = error_of(L, "run 0 post no");
     EXPECT_TRUE(has(msg, "atoms 1 and 2 overlap by 1.2 times the smaller radius")) << msg;
     EXPECT_TRUE(has(msg, "at the setup of the run")) << msg;
   }
   {
     Lmp L(MPI_COMM_WORLD, false, KK);
-    L.cmds(two_monomer_setup(ice.r, ice.rho, 2e-10, 3000.0, 1e-12, "dust/jkr nancheck every", "ice_wada2007", "off"));
+    L.cmds(two_monomer_setup(ice.r, ice.rho, 2e-10, 3000.0, 1e-12, "dust/jkr nancheck every shadow no", "ice_wada2007", "off"));
     const std::string msg = error_of(L, "run 100 post no");
     EXPECT_TRUE(has(msg, "atoms 1 and 2 overlap by 1.023 times the smaller radius at step 35")) << msg;
   }
   {
     Lmp L(MPI_COMM_WORLD, false, KK);
-    auto l = two_monomer_setup(ice.r, ice.rho, 2e-9, 0.0, 1e-11, "dust/jkr", "ice_wada2007", "off");
+    auto l = two_monomer_setup(ice.r, ice.rho, 2e-9, 0.0, 1e-11, "dust/jkr shadow no", "ice_wada2007", "off");
     l.insert(l.begin() + 9, "create_atoms 1 single " + num(-ice.r - 1e-9) + " 0.0 0.0 units box");
     L.cmds(l);
     const std::string msg = error_of(L, "run 0 post no");
@@ -459,7 +460,7 @@ KOKKOS_TEST(PairLocalSeesStretchedContacts)
   // compute pair/local's occasional list stale at that re-neighboring (kokkos/README.md, known issues): there the
   // scene re-neighbors every step, which rebuilds the occasional list before each sample
   const double dt = ice.period() / 100.0;
-  auto scene = two_monomer_setup(ice.r, ice.rho, -ice.scales().delta0, -0.98 * ice.v_stick(), dt, "dust/jkr",
+  auto scene = two_monomer_setup(ice.r, ice.rho, -ice.scales().delta0, -0.98 * ice.v_stick(), dt, "dust/jkr shadow no",
                                  "ice_wada2007", "off");
   if (nprocs > 1) scene.push_back("neigh_modify delay 0 every 1 check no");
   scene.insert(scene.end(), {"set atom 1 omega 0 2e7 3e7", "set atom 2 omega 0 -1e7 0",

@@ -112,6 +112,21 @@ TEST(RestartLammpsTest, SameKeywordsContinue)
   EXPECT_LT(x_ref, 2.0 * ice.r + ice.scales().delta_c);    // still bound
 }
 
+// the shadow keyword is stored: 'shadow no' stays off after read_restart (no store of the last forces, element 14
+// of compute dust/energy 0), the default stays on
+TEST(RestartLammpsTest, ShadowKeywordIsStored)
+{
+  for (const bool off : {true, false}) {
+    const std::string file = write_bound_pair(off ? "shadow_no.restart" : "shadow_yes.restart",
+                                              off ? "dust/jkr shadow no" : "dust/jkr");
+    Lmp L;
+    L.cmds(resume(file, {"fix q all dust/orient", "run 10 post no"}));
+    EXPECT_EQ(L.lmp->modify->get_fix_by_id("DUST_LAST_FORCE") == nullptr, off);
+    if (off) EXPECT_EQ(L.equal("c_e[14]"), 0.0);
+    else EXPECT_NE(L.equal("c_e[14]"), 0.0);    // the bound pair's live H~ - E
+  }
+}
+
 // pair_modify restart_mismatch discard: the history is dropped with a warning; the contact re-forms as a new one
 // (its creation booked), so the energies stay those of a two-monomer system, not the misread ones
 TEST(RestartLammpsTest, DiscardDropsTheHistory)

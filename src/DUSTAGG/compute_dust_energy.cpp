@@ -96,9 +96,10 @@ void ComputeDustEnergy::compute_vector()
   const double h = update->dt;
   double send[6], recv[6];
   for (int k = 0; k < 5; ++k) send[k] = sendbuf[k];
-  // (the Kokkos styles book no shadow and keep the closure of E: element 14 stays 0)
+  // (without shadow bookings, the Kokkos styles and 'shadow no', the book is the step's works for the tangential
+  // channels: element 14 stays 0)
   send[5] = 0.0;
-  if (!pair->kokkosable) {
+  if (pair->shadow_bookings()) {
     // (the contacts created on the last step book their Phi on the next one: their estimate stands in for it)
     send[5] = pair->live_shadow() - pair->shadow_pending -
         h * h / 24.0 * force->ftm2v * force->ftm2v * force->mvv2e * atoms;

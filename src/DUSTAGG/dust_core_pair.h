@@ -63,6 +63,7 @@ struct PairContactInput {
   // and b (6 doubles each) and their masses
   const double *Fa = nullptr, *Fb = nullptr;
   double ma = 0.0, mb = 0.0;
+  double shadow_weight = 0.0;    // the weight of the shadow bookings (weight, or 0: pair_style ... shadow no)
 };
 
 struct PairContactResult {
@@ -246,7 +247,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
         ShadowOwn own;
         const ShadowPart P = shadow_phi_before<CH, Rolling>(in, sc.R, tp, n1, n2, F_last,
                                                             (CH & CH_TWIST) ? s * h[L.twist] : 0.0, own);
-        out.book[Book::BREAK] += w * ((open ? S_open : P.self) + P.cross);
+        out.book[Book::BREAK] += in.shadow_weight * ((open ? S_open : P.self) + P.cross);
       }
     }
     if (in.history_update) out.break_total = break_total_entry<Normal>(out.book[Book::BREAK], late);
@@ -310,7 +311,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
       shadow_full_velocities(in, +1.0, vr, vf, waf, wbf);
       const double Z[3] = {0.0, 0.0, 0.0};
       const ShadowPart P = shadow_phi<CH, Rolling>(in, sc.R, tp, dx, vf, n1, n2, waf, wbf, 0.0, fel, Z, Z, Z);
-      out.pending = w * (P.self + P.cross);
+      out.pending = in.shadow_weight * (P.self + P.cross);
     }
   }
   out.touch = true;
@@ -409,9 +410,10 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
             shadow_full_velocities(in, +1.0, vr, vf, waf, wbf);
             const ShadowPart P1 = shadow_phi<CH, Rolling>(in, sc.R, tp, dx, vf, n1, n2, waf, wbf, pht + dphi, fn,
                                                           own.C, own.Ma, own.Mb);
-            if (was_created) out.book[Book::CREATE] -= w * (Pk.self + Pk.cross);
+            const double ws = in.shadow_weight;
+            if (was_created) out.book[Book::CREATE] -= ws * (Pk.self + Pk.cross);
             out.book[over_s ? Book::SLIDE : Book::ROLL] +=
-                w * ((open ? S_open : Pk.self) + Pk.cross - P1.self - P1.cross);
+                ws * ((open ? S_open : Pk.self) + Pk.cross - P1.self - P1.cross);
             h[EVENT_SLOT] = s * P1.self;
             h[0] = s * EventFlag::OPEN;
             jump_booked = true;
@@ -428,9 +430,9 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
       ShadowOwn own;
       const ShadowPart Pk = shadow_phi_before<CH, Rolling>(in, sc.R, tp, t1, t2, was_created ? f_created : fn,
                                                            (CH & CH_TWIST) ? s * h[L.twist] : 0.0, own);
-      if (was_created) out.book[Book::CREATE] -= w * (Pk.self + Pk.cross);
+      if (was_created) out.book[Book::CREATE] -= in.shadow_weight * (Pk.self + Pk.cross);
       if (open) {
-        out.book[(CH & CH_SLIDE) ? Book::SLIDE : Book::ROLL] += w * (S_open - Pk.self);
+        out.book[(CH & CH_SLIDE) ? Book::SLIDE : Book::ROLL] += in.shadow_weight * (S_open - Pk.self);
         h[0] = s * EventFlag::CONTACT;
       }
     }

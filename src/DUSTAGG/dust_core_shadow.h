@@ -25,7 +25,7 @@ namespace DustAgg {
      cross = (h^2/12) 2 [G_a.C/m_a - G_b.C/m_b + G'_a.M1/I_a + G'_b.M2/I_b]
    with C = F1 + F_n n the contact's force on a, and G, G' the force and torque of everything else on the atom, from
    the previous step's totals: G_a = F_a,prev - C_prev.  The bookings (pair_contact) chain the self part through a
-   run of corrected steps in one history double per contact, and book the cross part on each corrected step with
+   run of corrected steps (in the event slot, flag EventFlag::OPEN), and book the cross part on each corrected step with
    that step's G held fixed: the cross term's rate G.dC/dt + C.dG/dt is this contact's (the first part) and the
    other contacts' (the second), and chaining the whole Phi would book the second part twice.
 ------------------------------------------------------------------------- */

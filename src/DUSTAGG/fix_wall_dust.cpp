@@ -445,6 +445,29 @@ void FixWallDust::wall_velocity(const Wall &wl, bool history_update, double *vw)
     vw[d] = (wl.moving == 1) ? wl.vel[d] : (history_update ? (wl.disp[d] - wl.disp_prev[d]) / dt : 0.0);
 }
 
+// the kernel input of atom i against a wall (normal nw, point P, velocity vw): position (unwrapped along the plane
+// into xu where the box is periodic), velocity relative to the wall, orientation, spin, radius, mass
+void FixWallDust::wall_input(WallContactInput &in, int i, const double *nw, const double *P, const double *vw,
+                             bool any_periodic, const double *q, double *xu) const
+{
+  double **x = atom->x, **v = atom->v;
+  if (any_periodic) {
+    domain->unmap(x[i], atom->image[i], xu);
+    const double sh[3] = {xu[0] - x[i][0], xu[1] - x[i][1], xu[2] - x[i][2]};
+    wall_plane_unwrap(x[i], sh, nw, xu);
+    in.x = xu;
+  } else {
+    in.x = x[i];
+  }
+  for (int d = 0; d < 3; ++d) in.vr[d] = v[i][d] - vw[d];
+  in.q = q;
+  in.w = atom->omega[i];
+  in.r = atom->radius[i];
+  in.inv_m = 1.0 / atom->rmass[i];
+  in.nw = nw;
+  in.P = P;
+}
+
 // the contact scales and tangential parameters of wall k for an atom of this type and radius (cached per type)
 template <class Normal> FixWallDust::WallType &FixWallDust::wall_type_for(int k, int type, double r)
 {
@@ -464,10 +487,9 @@ template <class Normal> FixWallDust::WallType &FixWallDust::wall_type_for(int k,
 
 template <class Normal, class Damping, class Rolling, int CH, bool SHADOW> void FixWallDust::eval()
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+  double **x = atom->x, **f = atom->f, **torque = atom->torque;
   double *radius = atom->radius, *rmass = atom->rmass;
   int *type = atom->type, *mask = atom->mask;
-  imageint *image = atom->image;
   const int nlocal = atom->nlocal;
   // the contact sees the atom's position unwrapped along the wall plane (wall_plane_unwrap)
   const bool any_periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
@@ -509,21 +531,7 @@ template <class Normal, class Damping, class Rolling, int CH, bool SHADOW> void 
 
       WallType &wt = wall_type_for<Normal>(k, type[i], r);
       WallContactInput in;
-      if (any_periodic) {
-        domain->unmap(x[i], image[i], xu);
-        const double sh[3] = {xu[0] - x[i][0], xu[1] - x[i][1], xu[2] - x[i][2]};
-        wall_plane_unwrap(x[i], sh, nw, xu);
-        in.x = xu;
-      } else {
-        in.x = x[i];
-      }
-      for (int d = 0; d < 3; ++d) in.vr[d] = v[i][d] - vw[d];
-      in.q = CH ? quat[i] : nullptr;
-      in.w = omega[i];
-      in.r = r;
-      in.inv_m = 1.0 / rmass[i];
-      in.nw = nw;
-      in.P = P;
+      wall_input(in, i, nw, P, vw, any_periodic, CH ? quat[i] : nullptr, xu);
       in.dt = dt;
       in.history_update = history_update;
       in.glue = wl.glue;
@@ -719,10 +727,8 @@ double FixWallDust::live_shadow()
 
 template <class Normal, class Rolling, int CH> double FixWallDust::live_shadow_of()
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double *radius = atom->radius;
   int *type = atom->type, *mask = atom->mask;
-  imageint *image = atom->image;
   const bool any_periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   if (CH) fix_orient->sync_host();
   double **quat = CH ? fix_orient->quat : nullptr;
@@ -741,20 +747,7 @@ template <class Normal, class Rolling, int CH> double FixWallDust::live_shadow_o
       const double r = radius[i];
       const WallType &wt = wall_type_for<Normal>(k, type[i], r);
       WallContactInput in;
-      if (any_periodic) {
-        domain->unmap(x[i], image[i], xu);
-        const double sh[3] = {xu[0] - x[i][0], xu[1] - x[i][1], xu[2] - x[i][2]};
-        wall_plane_unwrap(x[i], sh, nw, xu);
-        in.x = xu;
-      } else {
-        in.x = x[i];
-      }
-      for (int d = 0; d < 3; ++d) in.vr[d] = v[i][d] - vw[d];
-      in.q = CH ? quat[i] : nullptr;
-      in.w = omega[i];
-      in.r = r;
-      in.nw = nw;
-      in.P = P;
+      wall_input(in, i, nw, P, vw, any_periodic, CH ? quat[i] : nullptr, xu);
       in.dt = dt;
       const double delta = r - ((in.x[0] - P[0]) * nw[0] + (in.x[1] - P[1]) * nw[1] + (in.x[2] - P[2]) * nw[2]);
       // the normal spring: the stiffness of the events' 1-D model; a glued wall by three points along the velocity

@@ -110,6 +110,8 @@ class FixWallDust : public Fix {
   template <class Normal, class Damping, class Rolling, int CH, bool SHADOW> void eval();
   template <class Normal> WallType &wall_type_for(int k, int type, double r);
   void wall_velocity(const Wall &wl, bool history_update, double *vw) const;
+  void wall_input(DustAgg::WallContactInput &in, int i, const double *nw, const double *P, const double *vw,
+                  bool any_periodic, const double *q, double *xu) const;
   template <class Normal, class Rolling, int CH> double live_shadow_of();
   template <class Normal, class Damping, class Rolling> void dispatch();
 };

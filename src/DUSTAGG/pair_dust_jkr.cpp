@@ -64,6 +64,7 @@ static constexpr const char *HISTORY_DUMMY_ID = "NEIGH_HISTORY_DUST_DUMMY";
 static constexpr const char *BOOK_ID = "DUST_BOOK";
 static constexpr const char *LAST_FORCE_ID = "DUST_LAST_FORCE";
 static constexpr int EVENTS_MAGIC = 0x56454444;    // "DDEV": the event scheme in the restart section
+static constexpr int SHADOW_MAGIC = 0x48534444;    // "DDSH": the shadow keyword, after it
 // radii outside this range (m) are no dust monomers: a warning at init (LAMMPS's default diameter is 1)
 static constexpr double RADIUS_SANE_MIN = 1.0e-9, RADIUS_SANE_MAX = 1.0e-3;
 
@@ -152,6 +153,7 @@ void PairDustJKR::allocate()
                        [events located|step]
                        [rolling|sliding|twisting no|elastic|inelastic|yes] [twisting_stiffness series|mindlin]
                        [dtcheck error|warn|off] [nancheck energy|every|off] [maxradius TYPES R ...]
+                       [shadow yes|no]
 ------------------------------------------------------------------------- */
 
 static int parse_channel_mode(const std::string &key, const std::string &val, Error *error)
@@ -177,6 +179,7 @@ void PairDustJKR::settings(int narg, char **arg)
   twist_stiffness = TWIST_SERIES;
   dtcheck = DTCHECK_ERROR;
   nancheck = NANCHECK_ENERGY;
+  shadow_mode = 1;
   maxradius_args.clear();
   bool twist_stiffness_set = false;
   int iarg = 0;
@@ -221,6 +224,10 @@ void PairDustJKR::settings(int narg, char **arg)
       else if (val == "every") nancheck = NANCHECK_EVERY;
       else if (val == "off" || val == "no") nancheck = NANCHECK_OFF;
       else error->all(FLERR, "Pair style dust/jkr nancheck '{}' unknown: use energy, every or off", val);
+    } else if (key == "shadow") {
+      // the shadow bookings of the tangential channels (dust_core_shadow.h); 'no' books the step's works only, as
+      // the Kokkos styles do
+      shadow_mode = utils::logical(FLERR, val, false, lmp);
     } else if (key == "maxradius") {
       // maxradius TYPES R: the cutoff of these types assumes radii up to R (types resolved in init_style)
       if (iarg + 3 > narg) error->all(FLERR, "Pair style dust/jkr maxradius needs a type (range) and a radius");
@@ -434,7 +441,7 @@ void PairDustJKR::init_style()
   // the shadow bookings of the tangential channels read the last step's total forces (CPU kernels; the Kokkos
   // styles do not book them)
   fix_last_force = nullptr;
-  if (channels && !kokkosable) {
+  if (channels && shadow_mode && !kokkosable) {
     fix_last_force = dynamic_cast<FixDustLastForce *>(modify->get_fix_by_id(LAST_FORCE_ID));
     if (!fix_last_force)
       fix_last_force = dynamic_cast<FixDustLastForce *>(
@@ -554,11 +561,13 @@ template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NE
   constexpr bool POINTERS = (CH & (CH_ROLL | CH_SLIDE)) != 0;
   if (POINTERS) update_rotations();
   const double *rot = rotation;
-  // the shadow bookings (CH != 0): the last step's total force and torque of owned and ghost atoms
+  // the shadow bookings (CH != 0): the last step's total force and torque of owned and ghost atoms; with
+  // 'shadow no' the same kernel books them with weight 0 (zero forces stand in: no store is kept)
   constexpr bool SHADOW = CH != 0;
+  static const double zero_force[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   const double *flast = nullptr;
-  if (SHADOW) {
-    if (!fix_last_force) error->all(FLERR, "Pair dust/jkr: the last-force fix is missing (a DUSTAGG bug)");
+  const double shadow_weight = (SHADOW && fix_last_force) ? 1.0 : 0.0;
+  if (SHADOW && fix_last_force) {
     if (history_update) comm->forward_comm(fix_last_force);
     flast = fix_last_force->last;
   }
@@ -640,10 +649,11 @@ template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NE
         in.wb = &wf[3 * b];
       }
       if (SHADOW) {
-        in.Fa = &flast[6 * a];
-        in.Fb = &flast[6 * b];
+        in.Fa = flast ? &flast[6 * a] : zero_force;
+        in.Fb = flast ? &flast[6 * b] : zero_force;
         in.ma = rmass[a];
         in.mb = rmass[b];
+        in.shadow_weight = shadow_weight * in.weight;
       }
 
       pair_contact<Normal, Damping, CH, Rolling, SHADOW>(in, sc, pair_material[ij], tp, layout, h, res);
@@ -886,6 +896,8 @@ void PairDustJKR::write_restart(FILE *fp)
   // the event scheme, behind its own magic number (files without it: the default, located)
   const int ev[2] = {EVENTS_MAGIC, events_mode};
   fwrite(ev, sizeof(int), 2, fp);
+  const int sh[2] = {SHADOW_MAGIC, shadow_mode};
+  fwrite(sh, sizeof(int), 2, fp);
 }
 
 void PairDustJKR::read_restart(FILE *fp)
@@ -923,17 +935,27 @@ void PairDustJKR::read_restart(FILE *fp)
       fseek(fp, -(long) sizeof(int), SEEK_CUR);
   }
   MPI_Bcast(rec, DustHistoryLayout::NINT, MPI_INT, 0, world);
-  int ev[2] = {0, EVENTS_LOCATED};
+  int ev[2] = {0, EVENTS_LOCATED}, sh[2] = {0, 1};
   if (comm->me == 0 && rec[0] == DustHistoryLayout::MAGIC) {
     utils::sfread(FLERR, ev, sizeof(int), 1, fp, nullptr, error);
-    if (ev[0] == EVENTS_MAGIC) utils::sfread(FLERR, ev + 1, sizeof(int), 1, fp, nullptr, error);
-    else {
+    if (ev[0] == EVENTS_MAGIC) {
+      utils::sfread(FLERR, ev + 1, sizeof(int), 1, fp, nullptr, error);
+      // the shadow keyword (files of earlier versions end before it: the default, yes)
+      utils::sfread(FLERR, sh, sizeof(int), 1, fp, nullptr, error);
+      if (sh[0] == SHADOW_MAGIC) utils::sfread(FLERR, sh + 1, sizeof(int), 1, fp, nullptr, error);
+      else {
+        fseek(fp, -(long) sizeof(int), SEEK_CUR);
+        sh[1] = 1;
+      }
+    } else {
       fseek(fp, -(long) sizeof(int), SEEK_CUR);
       ev[1] = EVENTS_LOCATED;
     }
   }
   MPI_Bcast(ev, 2, MPI_INT, 0, world);
+  MPI_Bcast(sh, 2, MPI_INT, 0, world);
   events_mode = ev[1];
+  shadow_mode = sh[1];
   restart_layout_rec.clear();
   if (rec[0] == DustHistoryLayout::MAGIC) restart_layout_rec.assign(rec, rec + DustHistoryLayout::NINT);
 }

@@ -70,6 +70,7 @@ class PairDustJKR : public Pair {
   // it sends the full-step velocities to the ghost atoms; pair_dust_jkr_shadow.cpp)
   double live_shadow();
   double shadow_pending = 0.0;    // this rank's estimate of the Phi of the contacts created on the last step
+  bool shadow_bookings() const { return fix_last_force != nullptr; }    // (CPU, a tangential channel, shadow yes)
   // for the wall fix, which uses the same laws, channels and materials
   int normal() const { return normal_law; }
   int damping() const { return damping_law; }
@@ -137,6 +138,7 @@ class PairDustJKR : public Pair {
   int normal_law, damping_law, rolling_law;
   int events_mode;
   int rolling_mode, sliding_mode, twisting_mode, twist_stiffness;
+  int shadow_mode = 1;          // pair_style keyword shadow yes|no
   int channels;                 // CH_* bits of the enabled channels
   int off_damp, off_ptr, off_twist;    // history offsets of the channel blocks (docs/design.md)
   double dt;
