@@ -17,6 +17,8 @@ std::vector<std::string> scene(const std::string &newton)
 struct Result {
   std::vector<double> x, v;
   double book;
+  std::vector<double> entries;    // the other book entries and element 14 (the shadow bookings' cross terms read
+                                  // the last forces of ghost atoms)
 };
 
 Result run(MPI_Comm comm, const std::string &newton)
@@ -24,7 +26,9 @@ Result run(MPI_Comm comm, const std::string &newton)
   Lmp L(comm);
   L.cmds(scene(newton));
   L.cmd("run 2500 post no");
-  return {L.gather("x"), L.gather("v"), L.equal("c_e[3]")};
+  Result r{L.gather("x"), L.gather("v"), L.equal("c_e[3]"), {}};
+  for (int k : {4, 10, 11, 12, 14, 6}) r.entries.push_back(L.equal("c_e[" + std::to_string(k) + "]"));
+  return r;
 }
 }    // namespace
 
@@ -48,6 +52,10 @@ TEST(JkrMpiTest, RanksAgreeWithSerial)
     // contacts did break in this scene, and the book agrees
     EXPECT_GT(ref.book, 0.0);
     EXPECT_NEAR(par.book, ref.book, 1e-10 * std::fabs(ref.book)) << newton;
+    // so do the creation, rolling, sliding and twisting entries, element 14 and the total, to the order of sums
+    for (size_t k = 0; k < ref.entries.size(); ++k)
+      EXPECT_NEAR(par.entries[k], ref.entries[k], 1e-9 * std::fabs(ref.book)) << newton << " entry " << k;
+    EXPECT_NE(ref.entries[4], 0.0);    // element 14: the live H~ - E of the bound clusters
   }
 }
 
