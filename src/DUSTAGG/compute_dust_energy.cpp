@@ -71,11 +71,15 @@ void ComputeDustEnergy::compute_vector()
   double *rmass = atom->rmass, *radius = atom->radius;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
+  double **f = atom->f, **torque = atom->torque;
   double one[2] = {0.0, 0.0};
+  double atoms = 0.0;    // sum (|F|^2/m + |T|^2/I), the atoms' part of H~ - E (element 14)
   for (int i = 0; i < nlocal; ++i) {
     one[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     const double inertia = ((mask[i] & disc_groups) ? 0.5 : 0.4) * rmass[i] * radius[i] * radius[i];
     one[1] += 0.5 * inertia * (omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2]);
+    atoms += (f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2]) / rmass[i] +
+        (torque[i][0] * torque[i][0] + torque[i][1] * torque[i][1] + torque[i][2] * torque[i][2]) / inertia;
   }
   one[0] += one[1];
   const double *et = pair->tangential_energy();
@@ -86,13 +90,6 @@ void ComputeDustEnergy::compute_vector()
   }
   // H~ - E, the modified energy's live part (the book follows H~): the contacts' curvature terms from the pair,
   // minus (h^2/24) sum (|F|^2/m + |T|^2/I) of the atoms (full-step E; pair_dust_jkr_shadow.cpp)
-  double **f = atom->f, **torque = atom->torque;
-  double atoms = 0.0;
-  for (int i = 0; i < nlocal; ++i) {
-    const double inertia = ((mask[i] & disc_groups) ? 0.5 : 0.4) * rmass[i] * radius[i] * radius[i];
-    atoms += (f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2]) / rmass[i] +
-        (torque[i][0] * torque[i][0] + torque[i][1] * torque[i][1] + torque[i][2] * torque[i][2]) / inertia;
-  }
   const double h = update->dt;
   double send[6], recv[6];
   for (int k = 0; k < 5; ++k) send[k] = sendbuf[k];

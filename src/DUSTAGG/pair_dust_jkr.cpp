@@ -565,11 +565,13 @@ template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NE
   // 'shadow no' the same kernel books them with weight 0 (zero forces stand in: no store is kept)
   constexpr bool SHADOW = CH != 0;
   static const double zero_force[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  const double *flast = nullptr;
+  const double *flast = zero_force;    // with stride 0 every atom reads the zeros (no branch per contact)
+  int fstride = 0;
   const double shadow_weight = (SHADOW && fix_last_force) ? 1.0 : 0.0;
   if (SHADOW && fix_last_force) {
     if (history_update) comm->forward_comm(fix_last_force);
     flast = fix_last_force->last;
+    fstride = 6;
   }
 
   int *ilist = list->ilist;
@@ -649,8 +651,8 @@ template <class Normal, class Damping, class Rolling, int CH, int EVFLAG, int NE
         in.wb = &wf[3 * b];
       }
       if (SHADOW) {
-        in.Fa = flast ? &flast[6 * a] : zero_force;
-        in.Fb = flast ? &flast[6 * b] : zero_force;
+        in.Fa = &flast[fstride * a];
+        in.Fb = &flast[fstride * b];
         in.ma = rmass[a];
         in.mb = rmass[b];
         in.shadow_weight = shadow_weight * in.weight;

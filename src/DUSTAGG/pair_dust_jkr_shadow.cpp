@@ -9,7 +9,6 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "fix_dust_orient.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "neigh_list.h"
