@@ -236,8 +236,10 @@ TEST(JkrLammpsTest, EnergyClosureCollisionT12)
     EXPECT_LT(c1.last / ice.e_hyst(), 1e-6) << k.vf;
     EXPECT_LT(c2.last / ice.e_hyst(), 1e-6) << k.vf;
     // E fluctuates by O(dt^2) during the contact (element 14 removed); the total, which holds it, by far less
-    // (measured 0.006 and 0.16 of E's at 1.1 v_s, T/100 and T/200: the sample next to the fold, where the series of
-    // H~ - E loses its meaning, sets the total's largest excursion)
+    // (measured 0.0024 and 0.16 of E's at 1.1 v_s, T/100 and T/200, 0.001 and 0.023 at 2 v_s, T/400 and T/800; the
+    // largest excursion of the total is now at the creation sample, a one-step dip of 5.2e-5 E_hyst at 1.1 v_s,
+    // T/200; with the smooth normal term in tension the sample before the break set it at 1.1 v_s, T/100 (0.006)
+    // and at 2 v_s (0.019 and 0.036))
     EXPECT_LT(e2.max, 0.5 * e1.max * 1.1) << k.vf;
     EXPECT_LT(c1.max, 0.25 * e1.max) << k.vf;
     EXPECT_LT(c2.max, 0.25 * e2.max) << k.vf;
@@ -249,6 +251,35 @@ TEST(JkrLammpsTest, EnergyClosureCollisionT12)
     report_row(q, c2.last / ice.e_hyst(), 0.0, 1e-6, "energy book of compute dust/energy closes (undamped)");
     std::snprintf(q, sizeof(q), "T12 collision at %.1f v_s: booked break + creation / E_hyst", k.vf);
     report_row(q, b2 / ice.e_hyst(), 1.0, 1e-6, "E_hyst = U(-delta_c) - U(0) = 0.935503 F_c delta_c of one cycle");
+  }
+}
+
+// T12d: a bound pair pulled apart (0.9 delta0, receding at 1.5 and 3 v_s): one break, no creation.  The total of
+// compute dust/energy keeps its level through the contact's last samples: in tension element 14 holds the normal
+// spring's H~ - E as the break books it (live_normal_shadow: the path back past the fold), where the smooth
+// (dt^2/12) k u^2, with k diverging at the fold, dipped at the sample before the break and came back with it.
+// Measured over T/100 ... T/400: largest excursion 1.2e-7 ... 5.2e-6 E_hyst (the smooth term: 6.7e-6 ... 3.7e-4).
+TEST(JkrLammpsTest, BreakKeepsTheTotalLevel)
+{
+  const auto sc = ice.scales();
+  for (double vf : {1.5, 3.0}) {
+    double worst = 0.0, first = 0.0, last = 0.0;
+    for (double div : {100.0, 117.0, 141.0, 200.0, 233.0, 400.0}) {
+      Lmp L;
+      const double dt = ice.period() / div;
+      L.cmds(two_monomer_setup(ice.r, ice.rho, -0.9 * sc.delta0, -vf * ice.v_stick(), dt, "dust/jkr", "ice_wada2007"));
+      const Closure c = closure_series(L, (int) std::lround(4.0 * div), "c_e[6]");
+      EXPECT_GT(L.equal("v_sep"), 2.0 * ice.r + sc.delta_c) << "the pair must have separated";
+      EXPECT_GT(L.equal("c_e[3]"), 0.0) << "the break is booked";
+      const double m = c.max / ice.e_hyst();
+      printf("[ closure ] pulled apart at %.1f v_s, dt = T/%.0f: largest excursion %.3e E_hyst, final %.3e\n", vf, div, m,
+             c.last / ice.e_hyst());
+      worst = std::max(worst, m);
+      if (div == 100.0) first = m;
+      last = m;
+    }
+    EXPECT_LT(worst, 1e-5) << vf;
+    EXPECT_LT(last, 0.25 * first) << vf;    // and it shrinks with dt (T/400 against T/100)
   }
 }
 

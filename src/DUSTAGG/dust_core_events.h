@@ -241,6 +241,28 @@ DUST_INLINE double break_shadow_offset(double H, double u, double F_last, double
   return H - (0.5 * uf * uf / inv_mu + U_last);
 }
 
+/* The live counterpart of break_shadow_offset (compute dust/energy, element 14): the contact's part of the normal
+   H~ - E at a sample (delta, full-step separation speed u, state ns), as a break there would book it.  At
+   delta >= 0, and for laws without a fold, the smooth (dt^2/12) k u^2; in tension (the JKR law) the 1-D pair's
+   H~ from its path back past the fold (shadow_energy_before_fold, read at the sample as the break reads it at its
+   last one) minus E, without the atoms' part -dt^2 F^2/(24 mu) that the atoms' sum of element 14 holds (the two
+   agree to O(dt^4) away from the fold).  Next to the fold k ~ e^{-1/2} diverges and the smooth term is off by
+   O(dt^{3/2}): it made a one-step dip of the total at the sample before a break, which the break then took back
+   (-2.4e-6 of the dissipation on the 2 x 2000 collision at T_fast/120, bench/README). */
+template <class Normal>
+DUST_INLINE double live_normal_shadow(double delta, double u, const NormalState &ns, const ContactScales &sc,
+                                      double inv_mu, double dt)
+{
+  const double smooth = dt * dt / 12.0 * Normal::stiffness(ns, sc) * u * u;
+  if (!Normal::beyond_contact || delta >= 0.0) return smooth;
+  bool resolved = true;
+  const double H =
+      shadow_energy_before_fold<Normal>(delta, u + 0.5 * dt * ns.force * inv_mu, ns.force, sc, inv_mu, dt, resolved);
+  if (!resolved) return smooth;    // as the break: no H~ where the step does not resolve the contact
+  return break_shadow_offset(H, u + 0.5 * dt * ns.force * inv_mu, ns.force, ns.energy, inv_mu, dt) +
+      dt * dt * ns.force * ns.force * inv_mu / 24.0;
+}
+
 /* Energy book of the located events (docs/design.md), each work booked on the step whose kick does it, so the
    closure has no one-step transient:
    creation step n: U_n and the first half-kick of the applied force (half_kick_work, as for the step scheme);

@@ -39,7 +39,8 @@ DUST_INLINE double shadow_curvature3(double Uf, double Ub, double U0)
 
 // the normal spring's h^2 U_N''(v, v)/12 = (h^2/12)(k_n v_n^2 - F_n |v_t|^2/r), U_N of the centre distance r
 // (k_n = dF_n/ddelta, F_n > 0 repulsive; v_n, v2: the normal component and the square of the relative velocity); the
-// curvature of the 1-D model whose H~ the located normal events book (dust_core_events.h)
+// curvature of the 1-D model whose H~ the located normal events book (dust_core_events.h); live_normal_shadow
+// takes the k_n part where a contact is in tension (k_n = 0 here then gives the curvature of the line alone)
 DUST_INLINE double shadow_normal_curvature(double dt, double k_n, double F_n, double r, double v_n, double v2)
 {
   return dt * dt / 12.0 * (k_n * v_n * v_n - F_n * (v2 - v_n * v_n) / r);

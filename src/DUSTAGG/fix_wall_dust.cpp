@@ -750,15 +750,15 @@ template <class Normal, class Rolling, int CH> double FixWallDust::live_shadow_o
       wall_input(in, i, nw, P, vw, any_periodic, CH ? quat[i] : nullptr, xu);
       in.dt = dt;
       const double delta = r - ((in.x[0] - P[0]) * nw[0] + (in.x[1] - P[1]) * nw[1] + (in.x[2] - P[2]) * nw[2]);
-      // the normal spring: the stiffness of the events' 1-D model; a glued wall by three points along the velocity
-      // (its contact passes the fold at -delta_c, where dF/ddelta diverges, into the continuation beyond)
+      // the normal spring as a break would book it (live_normal_shadow); a glued wall by three points along the
+      // velocity (its contact passes the fold at -delta_c, where dF/ddelta diverges, into the continuation beyond)
       const double vn = dot3(in.vr, nw);
       double term;
       if (wl.glue) {
         auto UN = [&](double d) { return wall_normal<Normal>(d, wt.sc, !Normal::keeps_contact(d, wt.sc)).energy; };
         term = shadow_curvature3(UN(delta - dt * vn), UN(delta + dt * vn), UN(delta));
       } else {
-        term = shadow_normal_curvature(dt, Normal::stiffness(Normal::evaluate(delta, wt.sc), wt.sc), 0.0, 1.0, vn, vn * vn);
+        term = live_normal_shadow<Normal>(delta, vn, Normal::evaluate(delta, wt.sc), wt.sc, in.inv_m, dt);
       }
       if (CH) {
         double n1[3], anchor[3];

@@ -24,8 +24,9 @@ using namespace DustAgg;
    (|F|^2/m + |T|^2/I) to O(h^4) (E with full-step velocities; Hairer, Lubich & Wanner 2006, ch. IX), O(dt^2) and
    live while the contacts are.  This is the contacts' part at the state the step ended in (full-step velocities,
    centre distances, lab pointers), the normal springs and, with a tangential channel, the pointer and twist
-   springs (the normal ones with the stiffness of the events' 1-D model, the pointer springs by a three-point
-   difference along the velocities); compute dust/energy adds the atoms' part. */
+   springs (the normal ones as a break would book them, live_normal_shadow: the smooth term with the stiffness of
+   the events' 1-D model, in tension the path back past the fold; the pointer springs by a three-point difference
+   along the velocities); compute dust/energy adds the atoms' part. */
 double PairDustJKR::live_shadow()
 {
   if (!list || !fix_history) return 0.0;    // (the same on all ranks)
@@ -48,7 +49,7 @@ template <class Normal, class Rolling, int CH> double PairDustJKR::live_shadow_o
 {
   constexpr bool POINTERS = (CH & (CH_ROLL | CH_SLIDE)) != 0;
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  double *radius = atom->radius;
+  double *radius = atom->radius, *rmass = atom->rmass;
   int *type = atom->type;
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal, ntp1 = atom->ntypes + 1;
@@ -78,7 +79,9 @@ template <class Normal, class Rolling, int CH> double PairDustJKR::live_shadow_o
       const double r = sqrt(dot3(in.dx, in.dx));
       const NormalState ns = Normal::evaluate(in.ra + in.rb - r, sc);
       const double vn = dot3(in.vij, in.dx) / r;
-      double term = shadow_normal_curvature(dt, Normal::stiffness(ns, sc), ns.force, r, vn, dot3(in.vij, in.vij));
+      // the normal spring along the line (as a break would book it) and the curvature of the line itself (k = 0)
+      double term = live_normal_shadow<Normal>(in.ra + in.rb - r, vn, ns, sc, 1.0 / rmass[i] + 1.0 / rmass[j], dt) +
+          shadow_normal_curvature(dt, 0.0, ns.force, r, vn, dot3(in.vij, in.vij));
       if (CH) {
         const TangentialParams tp = tangential(type[i], type[j], sc);
         const double s = in.s;
