@@ -236,14 +236,17 @@ TEST(JkrLammpsTest, EnergyClosureCollisionT12)
     EXPECT_LT(c1.last / ice.e_hyst(), 1e-6) << k.vf;
     EXPECT_LT(c2.last / ice.e_hyst(), 1e-6) << k.vf;
     // E fluctuates by O(dt^2) during the contact (element 14 removed); the total, which holds it, by far less
-    // (measured 0.0024 and 0.16 of E's at 1.1 v_s, T/100 and T/200, 0.001 and 0.023 at 2 v_s, T/400 and T/800; the
-    // largest excursion of the total is now at the creation sample, a one-step dip of 5.2e-5 E_hyst at 1.1 v_s,
-    // T/200; with the smooth normal term in tension the sample before the break set it at 1.1 v_s, T/100 (0.006)
-    // and at 2 v_s (0.019 and 0.036))
+    // (measured 3.1e-6 and 7.9e-7 E_hyst at 1.1 v_s, T/100 and T/200, 3.2e-7 and 3.3e-8 at 2 v_s, T/400 and T/800:
+    // 0.0024 ... 0.0002 of E's).  Two one-step dips set it before: the sample before the break, where the smooth
+    // normal term of element 14 took k_n next to the fold (live_normal_shadow; 7.5e-6 at 1.1 v_s, T/100, 6.3e-6 and
+    // 5.1e-6 at 2 v_s), and the creation sample, where the creation's H~ - E is not yet that of the steps after
+    // (creation_live_offset; 5.2e-5 at 1.1 v_s, T/200, 3.3e-6 at 2 v_s, T/800)
     EXPECT_LT(e2.max, 0.5 * e1.max * 1.1) << k.vf;
     EXPECT_LT(c1.max, 0.25 * e1.max) << k.vf;
     EXPECT_LT(c2.max, 0.25 * e2.max) << k.vf;
-    EXPECT_LT(c2.max / ice.e_hyst(), 1e-4) << k.vf;
+    EXPECT_LT(c1.max / ice.e_hyst(), 1e-5) << k.vf;
+    EXPECT_LT(c2.max / ice.e_hyst(), 1e-5) << k.vf;
+    EXPECT_LT(c2.max, 0.5 * c1.max) << k.vf;    // the total's excursion falls with dt too
     EXPECT_NEAR(b2 / ice.e_hyst(), 1.0, 1e-6) << k.vf;    // E_hyst to its 6 digits
     char q[96];
     std::snprintf(q, sizeof(q), "T12 collision at %.1f v_s: energy error after / E_hyst (dt = T/%.0f)", k.vf,

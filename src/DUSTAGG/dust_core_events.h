@@ -235,6 +235,14 @@ DUST_INLINE double creation_shadow_offset(double F_app, double F_n, double k_n, 
   // for the creation step's half-kicks (the applied F_app) against those of a smooth step (F_n)
   return dt * dt * (inv_mu * (0.125 * F_app * F_app - F_n * F_n / 12.0) - k_n * u_tilde * u_tilde / 12.0);
 }
+/* The creation sample's H~ - E against what element 14 of compute dust/energy reads there (the smooth k u^2 term
+   and the atoms' -dt^2 F_app^2/(24 mu) of the applied force): creation_shadow_offset is E - H~ at (x_n, u~) for the
+   steps after, and at the sample itself, with u_n, the two differ by dt^2 (F_app^2 - F_n^2)/(12 mu) + O(dt^3)
+   (a one-step dip of the total at every creation; the pair's pending estimate holds it for that step). */
+DUST_INLINE double creation_live_offset(double F_app, double F_n, double inv_mu, double dt)
+{
+  return dt * dt * (F_app * F_app - F_n * F_n) * inv_mu / 12.0;
+}
 DUST_INLINE double break_shadow_offset(double H, double u, double F_last, double U_last, double inv_mu, double dt)
 {
   const double uf = u - 0.5 * dt * F_last * inv_mu;    // the full-step speed u_{n-1}

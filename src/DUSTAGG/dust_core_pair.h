@@ -265,6 +265,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
   double fel = ns.force;
   double flag = s;
   double f_created = 0.0;    // [shadow] created on the last step: the elastic force it applied there
+  double created_live = 0.0;    // [shadow] the creation sample's own H~ - E beyond element 14's smooth term
   if (LOCATED && !had && in.history_update) {
     // the creation force of the step (dust_core_events.h: shadow energy), kept in the row for one step
     const double p[3] = {dx[0] - dt * vr[0], dx[1] - dt * vr[1], dx[2] - dt * vr[2]};
@@ -272,6 +273,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
     fel = located_creation_elastic<Normal, Damping>(radsum - sqrt(dot3(p, p)), delta, ns, dot3(vr, dx) * inv_r, sc, inv_mu,
                                            dt, theta, shadow);
     out.book[Book::CREATE] += w * shadow;    // E - H~ of the creation sample (creation_shadow_offset)
+    if (SH && shadow != 0.0) created_live = creation_live_offset(fel, ns.force, inv_mu, dt);
     flag = s * (EventFlag::CREATED + theta);
   } else if (SH && !had && in.history_update) {
     flag = s * EventFlag::CREATED;    // [shadow] events step: the next step books the creation's Phi
@@ -311,7 +313,7 @@ DUST_FORCE_INLINE void pair_contact(const PairContactInput &in, const ContactSca
       shadow_full_velocities(in, +1.0, vr, vf, waf, wbf);
       const double Z[3] = {0.0, 0.0, 0.0};
       const ShadowPart P = shadow_phi<CH, Rolling>(in, sc.R, tp, dx, vf, n1, n2, waf, wbf, 0.0, fel, Z, Z, Z);
-      out.pending = in.shadow_weight * (P.self + P.cross);
+      out.pending = in.shadow_weight * (P.self + P.cross + created_live);
     }
   }
   out.touch = true;

@@ -327,10 +327,12 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
   double fel = ns.force;
   double flag = EventFlag::CONTACT;
   double f_created = 0.0;    // [shadow] created on the last step: the elastic force it applied there
+  double created_live = 0.0;    // [shadow] the creation sample's own H~ - E (creation_live_offset, as pair_contact)
   if (LOCATED && !had && in.history_update) {
     double theta, shadow;
     fel = located_creation_elastic<Normal, Damping>(delta + dt * u, delta, ns, u, sc, inv_m, dt, theta, shadow);
     out.book[Book::CREATE] += shadow;
+    if (SH && shadow != 0.0) created_live = creation_live_offset(fel, ns.force, inv_m, dt);
     flag = EventFlag::CREATED + theta;
   } else if (SH && !had && in.history_update) {
     flag = EventFlag::CREATED;    // [shadow] events step: the next step books the creation's Phi
@@ -368,7 +370,7 @@ DUST_FORCE_INLINE void wall_contact(const WallContactInput &in, const ContactSca
       const double Z[3] = {0.0, 0.0, 0.0};
       ShadowOwn own;
       const ShadowPart Pc = wall_shadow_phi<CH, Rolling>(in, tp, x, vf, wf, n1, anchor, 0.0, fel, Z, Z, own);
-      out.pending = Pc.self + Pc.cross;
+      out.pending = Pc.self + Pc.cross + created_live;
     }
   }
   out.touch = true;
