@@ -264,11 +264,10 @@ DUST_INLINE double live_normal_shadow(double delta, double u, const NormalState 
   const double smooth = dt * dt / 12.0 * Normal::stiffness(ns, sc) * u * u;
   if (!Normal::beyond_contact || delta >= 0.0) return smooth;
   bool resolved = true;
-  const double H =
-      shadow_energy_before_fold<Normal>(delta, u + 0.5 * dt * ns.force * inv_mu, ns.force, sc, inv_mu, dt, resolved);
+  const double u_next = u + 0.5 * dt * ns.force * inv_mu;    // the pair's own next half-step speed
+  const double H = shadow_energy_before_fold<Normal>(delta, u_next, ns.force, sc, inv_mu, dt, resolved);
   if (!resolved) return smooth;    // as the break: no H~ where the step does not resolve the contact
-  return break_shadow_offset(H, u + 0.5 * dt * ns.force * inv_mu, ns.force, ns.energy, inv_mu, dt) +
-      dt * dt * ns.force * ns.force * inv_mu / 24.0;
+  return break_shadow_offset(H, u_next, ns.force, ns.energy, inv_mu, dt) + dt * dt * ns.force * ns.force * inv_mu / 24.0;
 }
 
 /* Energy book of the located events (docs/design.md), each work booked on the step whose kick does it, so the
